@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.18)
+project(sphSlam VERSION 0.1.0 LANGUAGES CXX)
+
+# Build the suite: the shared library libsph, the applications, and the tests.
+# Installing (cmake --install) puts the applications into <prefix>/bin and libsph into
+# <prefix>/lib; the default prefix is this source tree, so `source etc/bashrc` finds them.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+if(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
+  set(CMAKE_INSTALL_PREFIX "${PROJECT_SOURCE_DIR}" CACHE PATH "Install prefix" FORCE)
+endif()
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+
+option(SPH_BUILD_TESTS "Build the unit tests" ON)
+
+# Every dependency comes from a Debian package; a missing one stops configuration and
+# names the package (etc/installDependencies installs them all).
+macro(sph_require pkg debian)
+  find_package(${pkg} ${ARGN} QUIET)
+  if(NOT ${pkg}_FOUND)
+    message(FATAL_ERROR "${pkg} not found: install the Debian package '${debian}' "
+                        "(or run etc/installDependencies as root)")
+  endif()
+endmacro()
+
+sph_require(Eigen3 libeigen3-dev NO_MODULE)
+sph_require(yaml-cpp libyaml-cpp-dev)
+sph_require(VTK libvtk9-dev COMPONENTS CommonCore CommonDataModel IOXML)
+sph_require(SUNDIALS libsundials-dev)
+sph_require(OpenMP libomp-dev)
+if(SPH_BUILD_TESTS)
+  sph_require(GTest libgtest-dev)
+endif()
+
+add_subdirectory(libsph)
+add_subdirectory(applications)
+
+if(SPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,10 @@
+# Thin mains over libsph; each installs into <prefix>/bin.
+function(sph_application name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE sph)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  install(TARGETS ${name} RUNTIME DESTINATION bin)
+endfunction()
+
+sph_application(sphGenerate preProcessing/sphGenerate/sphGenerate.cpp)
+sph_application(sphDictionaryDoc utilities/sphDictionaryDoc/sphDictionaryDoc.cpp)

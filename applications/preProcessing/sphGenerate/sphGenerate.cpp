@@ -1,0 +1,70 @@
+// Description
+//     sphGenerate: builds the initial particle sets of a case and writes them to 0/.
+//     Reads system/sphGenerateDict, system/sphSchemes and constant/fluidProperties; writes
+//     0/<set>.vtp (fluid, walls, one per body) and the <set>.pvd series at the case root.
+//     Everything is checked and generated before anything is written.
+
+#include "case/Application.hpp"
+#include "dictionary/Dictionary.hpp"
+#include "generation/ParticleGenerator.hpp"
+#include "io/TimeFolder.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+namespace {
+
+template <int D>
+void generate(const sph::Case& c) {
+    const auto spec = sph::GenerationSpec<D>::read(c);
+    const auto sets = sph::generateParticles<D>(spec);
+
+    std::printf("Generating %dD particles: dx = %g m, h = %g m (hdx %g), kernel %s, support %g m, lattice %s\n", D,
+                spec.dx(), spec.h, spec.h / spec.dx(), spec.kernel.c_str(), spec.support,
+                spec.lattice.staggered ? "staggered" : "cartesian");
+    std::printf("Wall and body layers: %d (ceil(support / dx))\n\n", spec.layers);
+    std::printf("    %-16s %-6s %12s %14s\n", "set", "kind", "particles", "mass [kg]");
+    std::size_t total = 0, bytes = 0;
+    for (const auto& set : sets) {
+        sph::Real mass = 0;
+        for (const auto m : set.field("mass").values) mass += m;
+        std::printf("    %-16s %-6s %12zu %14.6g\n", set.name().c_str(), sph::kindName(set.kind()).c_str(), set.size(),
+                    mass);
+        total += set.size();
+        bytes += set.bytes();
+    }
+    std::printf("    %-16s %-6s %12zu\n\n", "total", "", total);
+    std::printf("Particle state: %.2f MiB (the solver holds about 3x this)\n", bytes / 1048576.0);
+
+    const auto times = c.times();
+    sph::writeTimeFolder(c, "0", 0.0, sets);
+    std::printf("Wrote %s/0/ and the .pvd series\n", c.root().string().c_str());
+    for (const auto& t : times)
+        if (t.value > 0) {
+            std::printf("Warning: later time folders (from %s on) hold results of earlier particles\n", t.name.c_str());
+            break;
+        }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    sph::ArgList args("sphGenerate",
+                      "Builds the initial particle sets of a case (fluid, walls, bodies) and writes them to 0/.\n"
+                      "Reads system/sphGenerateDict, system/sphSchemes and constant/fluidProperties\n"
+                      "(every key: doc/dictionaries.md, or -listKeys).",
+                      {{"listKeys", "", "print the keys of the dictionaries sphGenerate reads, and exit"}});
+    return sph::runApplication(args, argc, argv, [](const sph::ArgList& a) {
+        if (a.found("listKeys")) {
+            for (const char* d : {"sphGenerateDict", "sphSchemes", "fluidProperties"})
+                std::cout << sph::documentSchema(d);
+            return;
+        }
+        const sph::Case c(a.casePath());
+        switch (sph::caseDimension(c)) {
+            case 1: generate<1>(c); break;
+            case 2: generate<2>(c); break;
+            default: generate<3>(c); break;
+        }
+    });
+}

@@ -1,0 +1,26 @@
+// Description
+//     Prints the reference of every case dictionary key (Markdown), from the schemas in
+//     etc/caseDicts. doc/dictionaries.md is this output; a test keeps the two equal.
+
+#include "case/Application.hpp"
+#include "core/EtcFiles.hpp"
+#include "dictionary/Dictionary.hpp"
+
+#include <algorithm>
+#include <iostream>
+
+int main(int argc, char** argv) {
+    sph::ArgList args("sphDictionaryDoc", "Prints the reference of every case dictionary key (Markdown).");
+    return sph::runApplication(args, argc, argv, [](const sph::ArgList&) {
+        std::vector<std::string> names;
+        for (const auto& entry : std::filesystem::directory_iterator(sph::etcDir() / "caseDicts"))
+            if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+        std::sort(names.begin(), names.end());
+        std::cout << "# Case dictionaries\n\n"
+                     "Every key of every case dictionary, with its type, SI unit, default and allowed values.\n"
+                     "Generated from the schemas in `etc/caseDicts/` by `sphDictionaryDoc > doc/dictionaries.md`;\n"
+                     "the test `dictionaryReferenceUpToDate` fails when this page and the schemas differ.\n"
+                     "A key marked optional may be left out; its description says what its absence means.\n\n";
+        for (const auto& name : names) std::cout << sph::documentSchema(name);
+    });
+}

@@ -1,0 +1,40 @@
+description: >-
+  constant/fluidProperties: the fluid's physical properties and gravity.
+keys:
+  rho0:
+    type: scalar
+    unit: kg/m^3
+    range: "(0, inf)"
+    required: true
+    doc: reference density
+  c0:
+    type: scalar
+    unit: m/s
+    range: "(0, inf)"
+    required: true
+    doc: reference speed of sound of the weakly compressible model (commonly 10 x the largest flow speed)
+  equationOfState:
+    type: select
+    default: {type: tait}
+    doc: p(rho)
+    types:
+      tait:
+        doc: "p = B ((rho/rho0)^gamma - 1) + backgroundPressure, B = rho0 c0^2 / gamma"
+        keys:
+          gamma: {type: scalar, range: "[1, inf)", default: 7, doc: polytropic exponent}
+          backgroundPressure: {type: scalar, unit: Pa, default: 0, doc: pressure added to the equation of state}
+      linear:
+        doc: "p = c0^2 (rho - rho0) + backgroundPressure"
+        keys:
+          backgroundPressure: {type: scalar, unit: Pa, default: 0, doc: pressure added to the equation of state}
+  nu:
+    type: scalar
+    unit: m^2/s
+    range: "[0, inf)"
+    default: 0
+    doc: kinematic viscosity (used by the laminar viscosity models)
+  gravity:
+    type: vector
+    unit: m/s^2
+    required: true
+    doc: "gravitational acceleration, one component per dimension ([0, 0] switches it off)"

@@ -1,0 +1,133 @@
+description: >-
+  system/sphGenerateDict: what sphGenerate builds. The fluid regions, the tank whose walls get
+  particle layers outside it, and the rigid bodies, all cut from one lattice of spacing dx.
+  The vertical axis is the last coordinate (y in 2D, z in 3D).
+keys:
+  dimension:
+    type: integer
+    range: "[1, 3]"
+    default: 2
+    doc: spatial dimension of the case
+  dx:
+    type: scalar
+    unit: m
+    range: "(0, inf)"
+    required: true
+    doc: particle spacing of the lattice
+  lattice:
+    type: word
+    choices: [cartesian, staggered]
+    default: cartesian
+    doc: cartesian, or staggered (alternate rows along the vertical axis shifted by dx/2)
+  latticeOrigin:
+    type: vector
+    unit: m
+    optional: true
+    doc: >-
+      a lattice node; particles sit at origin + (i + 1/2) dx. Absent: the origin, moved onto
+      the symmetry plane if there is one
+  tank:
+    type: dict
+    optional: true
+    doc: the tank; absent means no walls (periodic or unbounded problems)
+    keys:
+      shape:
+        ref: shape
+        required: true
+        doc: the region the fluid may occupy; wall layers are built outside it
+      openTop:
+        type: bool
+        default: true
+        doc: no wall above the top of the tank shape (2D and 3D)
+  fluid:
+    type: list
+    required: true
+    doc: fluid regions; a point in several regions belongs to the first
+    element:
+      type: dict
+      keys:
+        name:
+          type: word
+          default: fluid
+          doc: label used in messages
+        shape:
+          ref: shape
+          required: true
+          doc: the region filled with fluid particles
+        subtract:
+          type: list
+          default: []
+          doc: shapes removed from this region (bodies are always removed)
+          element: {ref: shape}
+        velocity:
+          type: vector
+          unit: m/s
+          optional: true
+          doc: initial velocity (absent - at rest)
+        freeSurface:
+          type: scalar
+          unit: m
+          optional: true
+          doc: >-
+            level of the free surface along -gravity for the hydrostatic initial pressure
+            (absent - the top of the region)
+  bodies:
+    type: list
+    default: []
+    doc: rigid bodies, each a particle set named after the body
+    element:
+      type: dict
+      keys:
+        name:
+          type: word
+          required: true
+          doc: name of the body and of its particle set (<name>.vtp)
+        shape:
+          ref: shape
+          required: true
+          doc: the solid body; its particle layers lie inside this shape
+        referencePoint:
+          type: vector
+          unit: m
+          optional: true
+          doc: point the body's motion refers to (absent - the centroid of the shape)
+  symmetryPlane:
+    type: dict
+    optional: true
+    doc: a mirror plane; particles on its negative side are not generated (half domain)
+    keys:
+      axis:
+        type: word
+        choices: [x, y, z]
+        required: true
+        doc: the axis normal to the plane
+      position:
+        type: scalar
+        unit: m
+        default: 0
+        doc: coordinate of the plane along axis
+definitions:
+  shape:
+    type: select
+    doc: a shape, chosen by its type
+    types:
+      box:
+        doc: axis-aligned box
+        keys:
+          min: {type: vector, unit: m, required: true, doc: lower corner}
+          max: {type: vector, unit: m, required: true, doc: upper corner}
+      circle:
+        doc: circle (2D), sphere (3D), interval (1D)
+        keys:
+          centre: {type: vector, unit: m, required: true, doc: centre}
+          radius: {type: scalar, unit: m, range: "(0, inf)", required: true, doc: radius}
+      polygon:
+        doc: simple polygon (2D), vertices in order
+        keys:
+          vertices: {type: vectorList, unit: m, required: true, doc: "vertices [[x, y], ...]"}
+      wedge:
+        doc: symmetric wedge (2D), keel down, a triangle closed by a flat top
+        keys:
+          keel: {type: vector, unit: m, required: true, doc: keel point (lowest point)}
+          breadth: {type: scalar, unit: m, range: "(0, inf)", required: true, doc: breadth at the top}
+          deadrise: {type: scalar, unit: deg, range: "(0, 90)", required: true, doc: angle between each side and the horizontal}

@@ -1,0 +1,39 @@
+#pragma once
+// Description
+//     An OpenFOAM-style case directory: system/ (run control and method dictionaries),
+//     constant/ (properties, bodies), time folders 0/, 0.01/, ... holding the particle state
+//     (one <set>.vtp per particle set) and, at the root, one <set>.pvd series per set.
+
+#include "core/Types.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+struct TimeFolder {
+    Real value;
+    std::string name;
+};
+
+class Case {
+public:
+    explicit Case(std::filesystem::path root);
+
+    const std::filesystem::path& root() const { return root_; }
+    std::filesystem::path system(const std::string& name) const { return root_ / "system" / name; }
+    std::filesystem::path constant(const std::string& name) const { return root_ / "constant" / name; }
+    std::filesystem::path timePath(const std::string& timeName) const { return root_ / timeName; }
+
+    //- Time folders present, sorted by time value
+    std::vector<TimeFolder> times() const;
+
+    //- Folder name of a time value: shortest form that reads back to the value at the precision
+    static std::string timeName(Real t, int precision = 6);
+
+private:
+    std::filesystem::path root_;
+};
+
+}  // namespace sph

@@ -1,0 +1,102 @@
+#include "generation/GenerationSpec.hpp"
+
+#include "dictionary/Dictionary.hpp"
+#include "kernels/Kernels.hpp"
+
+#include <cmath>
+
+namespace sph {
+
+int caseDimension(const Case& c) {
+    return static_cast<int>(Dictionary::read(c.system("sphGenerateDict"), "sphGenerateDict").integer("dimension"));
+}
+
+namespace {
+
+template <int D>
+void checkResolved(const Shape<D>& shape, Real dx) {
+    if (shape.featureSize() < 2 * dx)
+        fail(shape.where + ": the " + shape.type + " is " + std::to_string(shape.featureSize()) +
+             " m across at its smallest, less than 2 dx = " + std::to_string(2 * dx) +
+             " m: reduce dx or enlarge the shape");
+}
+
+template <int D>
+std::unique_ptr<Shape<D>> readShape(const Dictionary& parent, const std::string& key, Real dx) {
+    auto shape = makeShape<D>(parent.subDict(key));
+    checkResolved(*shape, dx);
+    return shape;
+}
+
+}  // namespace
+
+template <int D>
+GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
+    const Dictionary dict = Dictionary::read(c.system("sphGenerateDict"), "sphGenerateDict");
+    const Dictionary schemes = Dictionary::read(c.system("sphSchemes"), "sphSchemes");
+    const Dictionary properties = Dictionary::read(c.constant("fluidProperties"), "fluidProperties");
+
+    GenerationSpec spec;
+    const Real dx = dict.scalar("dx");
+    spec.lattice.dx = dx;
+    spec.lattice.staggered = dict.word("lattice") == "staggered";
+    if (dict.has("latticeOrigin")) spec.lattice.origin = dict.vector<D>("latticeOrigin");
+
+    if (dict.has("symmetryPlane")) {
+        const Dictionary plane = dict.subDict("symmetryPlane");
+        const int axis = plane.word("axis")[0] - 'x';
+        if (axis >= D) plane.error("axis", "axis '" + plane.word("axis") + "' does not exist in a " + std::to_string(D) + "D case");
+        if (spec.lattice.staggered && axis == 0)
+            plane.error("axis", "a staggered lattice shifts rows along x, so it cannot be mirrored in a plane normal to x");
+        spec.symmetry = SymmetryPlane{axis, plane.scalar("position")};
+        if (!dict.has("latticeOrigin")) {
+            spec.lattice.origin[axis] = spec.symmetry->position;
+        } else {
+            const Real cells = (spec.symmetry->position - spec.lattice.origin[axis]) / dx;
+            if (std::fabs(cells - std::round(cells)) > 1e-9)
+                dict.error("latticeOrigin", "the symmetry plane must lie on a lattice line (a whole number of dx from latticeOrigin)");
+        }
+    }
+
+    spec.kernel = schemes.word("kernel");
+    spec.h = schemes.scalar("hdx") * dx;
+    spec.support = kernelSupport(spec.kernel) * spec.h;
+    spec.layers = static_cast<int>(std::ceil(spec.support / dx - 1e-9));
+
+    if (dict.has("tank")) {
+        const Dictionary tank = dict.subDict("tank");
+        spec.tank = Tank<D>{readShape<D>(tank, "shape", dx), tank.boolean("openTop"), tank.where()};
+    }
+    for (const Dictionary& region : dict.list("fluid")) {
+        FluidRegion<D> r;
+        r.name = region.word("name");
+        r.where = region.where();
+        r.shape = readShape<D>(region, "shape", dx);
+        for (const Dictionary& s : region.list("subtract")) r.subtract.push_back(makeShape<D>(s));
+        if (region.has("velocity")) r.velocity = region.vector<D>("velocity");
+        if (region.has("freeSurface")) r.freeSurface = region.scalar("freeSurface");
+        spec.fluid.push_back(std::move(r));
+    }
+    if (spec.fluid.empty()) dict.error("fluid", "expected at least one fluid region");
+    for (const Dictionary& body : dict.list("bodies")) {
+        BodyShape<D> b;
+        b.name = body.word("name");
+        b.where = body.where();
+        for (const auto& other : spec.bodies)
+            if (other.name == b.name) body.error("name", "a body named '" + b.name + "' is already defined at " + other.where);
+        if (b.name == "fluid" || b.name == "walls") body.error("name", "'" + b.name + "' is the name of a particle set the generator makes; choose another");
+        b.shape = readShape<D>(body, "shape", dx);
+        b.referencePoint = body.has("referencePoint") ? body.vector<D>("referencePoint") : b.shape->centroid();
+        spec.bodies.push_back(std::move(b));
+    }
+
+    spec.eos = EquationOfState::fromProperties(properties);
+    spec.gravity = properties.vector<D>("gravity");
+    return spec;
+}
+
+template struct GenerationSpec<1>;
+template struct GenerationSpec<2>;
+template struct GenerationSpec<3>;
+
+}  // namespace sph

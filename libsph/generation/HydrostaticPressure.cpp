@@ -1,0 +1,103 @@
+#include "generation/HydrostaticPressure.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+namespace sph {
+
+namespace {
+
+// Fluid particles binned in cells of the search radius, for nearest-particle queries
+template <int D>
+class NearestFluid {
+public:
+    NearestFluid(const ParticleSet& fluid, Real radius) : fluid_(fluid), radius_(radius) {
+        for (std::size_t i = 0; i < fluid.size(); ++i) cells_[key(cell(fluid.vec<D>("position", i)))].push_back(i);
+    }
+    //- Index of the nearest fluid particle within the radius, or -1
+    long find(const Vec<D>& p) const {
+        const auto c = cell(p);
+        long best = -1;
+        Real bestDistance = radius_;
+        std::array<long, D> offset;
+        offset.fill(-1);
+        while (true) {
+            std::array<long, D> n;
+            for (int d = 0; d < D; ++d) n[d] = c[d] + offset[d];
+            if (auto it = cells_.find(key(n)); it != cells_.end())
+                for (std::size_t j : it->second) {
+                    const Real r = (fluid_.vec<D>("position", j) - p).norm();
+                    if (r <= bestDistance) bestDistance = r, best = static_cast<long>(j);
+                }
+            int d = 0;
+            while (d < D && ++offset[d] > 1) offset[d] = -1, ++d;
+            if (d == D) break;
+        }
+        return best;
+    }
+
+private:
+    std::array<long, D> cell(const Vec<D>& p) const {
+        std::array<long, D> c;
+        for (int d = 0; d < D; ++d) c[d] = static_cast<long>(std::floor(p[d] / radius_));
+        return c;
+    }
+    static long long key(const std::array<long, D>& c) {
+        long long k = 0;
+        for (int d = 0; d < D; ++d) k = k * 2000003LL + (c[d] + 1000000);
+        return k;
+    }
+    const ParticleSet& fluid_;
+    Real radius_;
+    std::unordered_map<long long, std::vector<std::size_t>> cells_;
+};
+
+}  // namespace
+
+template <int D>
+void setInitialPressure(const GenerationSpec<D>& spec, const std::vector<int>& regionOf,
+                        std::vector<ParticleSet>& sets) {
+    const EquationOfState& eos = spec.eos;
+    const Real pb = eos.backgroundPressure;
+    const Real g = spec.gravity.norm();
+    auto setState = [&](ParticleSet& set, std::size_t i, Real p) {
+        set.field("pressure").values[i] = p;
+        set.field("density").values[i] = eos.density(p);
+    };
+    if (g == 0) {
+        for (auto& set : sets)
+            for (std::size_t i = 0; i < set.size(); ++i) setState(set, i, pb);
+        return;
+    }
+    const Vec<D> up = -spec.gravity / g;
+    ParticleSet& fluid = sets[0];
+    auto height = [&](const ParticleSet& set, std::size_t i) { return up.dot(set.vec<D>("position", i)); };
+
+    std::vector<Real> level(spec.fluid.size(), -std::numeric_limits<Real>::infinity());
+    for (std::size_t i = 0; i < fluid.size(); ++i)
+        level[regionOf[i]] = std::max(level[regionOf[i]], height(fluid, i) + 0.5 * spec.dx());
+    for (std::size_t r = 0; r < spec.fluid.size(); ++r)
+        if (spec.fluid[r].freeSurface) level[r] = *spec.fluid[r].freeSurface;
+    for (std::size_t i = 0; i < fluid.size(); ++i)
+        setState(fluid, i, pb + eos.rho0 * g * std::max<Real>(0, level[regionOf[i]] - height(fluid, i)));
+
+    const NearestFluid<D> nearest(fluid, spec.support);
+    for (std::size_t s = 1; s < sets.size(); ++s)
+        for (std::size_t i = 0; i < sets[s].size(); ++i) {
+            const long f = nearest.find(sets[s].vec<D>("position", i));
+            Real p = pb;
+            if (f >= 0)
+                p = std::max(pb, fluid.field("pressure").values[f] +
+                                     eos.rho0 * g * (height(fluid, f) - height(sets[s], i)));
+            setState(sets[s], i, p);
+        }
+}
+
+template void setInitialPressure<1>(const GenerationSpec<1>&, const std::vector<int>&, std::vector<ParticleSet>&);
+template void setInitialPressure<2>(const GenerationSpec<2>&, const std::vector<int>&, std::vector<ParticleSet>&);
+template void setInitialPressure<3>(const GenerationSpec<3>&, const std::vector<int>&, std::vector<ParticleSet>&);
+
+}  // namespace sph

@@ -1,0 +1,164 @@
+#include "generation/ParticleGenerator.hpp"
+
+#include "core/Error.hpp"
+#include "generation/HydrostaticPressure.hpp"
+
+#include <sstream>
+
+namespace sph {
+
+namespace {
+
+template <int D>
+std::string format(const Vec<D>& p) {
+    std::ostringstream s;
+    s << "(";
+    for (int d = 0; d < D; ++d) s << (d ? ", " : "") << p[d];
+    s << ")";
+    return s.str();
+}
+
+template <int D>
+BoundBox<D> grown(BoundBox<D> b, Real by) {
+    b.min.array() -= by;
+    b.max.array() += by;
+    return b;
+}
+
+template <int D>
+bool keptBySymmetry(const GenerationSpec<D>& spec, const Vec<D>& p) {
+    return !spec.symmetry || p[spec.symmetry->axis] > spec.symmetry->position;
+}
+
+template <int D>
+bool aboveOpenTop(const Tank<D>& tank, const Vec<D>& p) {
+    return D > 1 && tank.openTop && p[D - 1] > tank.shape->bounds().max[D - 1];
+}
+
+template <int D>
+struct SetBuilder {
+    std::vector<Vec<D>> position, velocity, normal;
+    void add(const Vec<D>& p, const Vec<D>& v, const Vec<D>& n) {
+        position.push_back(p);
+        velocity.push_back(v);
+        normal.push_back(n);
+    }
+    ParticleSet build(const std::string& name, SetKind kind, Real mass) const {
+        ParticleSet set = ParticleSet::withStandardFields(name, kind, D, position.size());
+        for (std::size_t i = 0; i < position.size(); ++i) {
+            set.vec<D>("position", i) = position[i];
+            set.vec<D>("velocity", i) = velocity[i];
+            if (kind != SetKind::fluid) set.vec<D>("normal", i) = normal[i];
+        }
+        for (auto& m : set.field("mass").values) m = mass;
+        return set;
+    }
+};
+
+template <int D>
+SetBuilder<D> fillFluid(const GenerationSpec<D>& spec, std::vector<int>& regionOf) {
+    SetBuilder<D> fluid;
+    for (std::size_t r = 0; r < spec.fluid.size(); ++r) {
+        const FluidRegion<D>& region = spec.fluid[r];
+        std::size_t count = 0;
+        spec.lattice.forEach(region.shape->bounds(), [&](const Vec<D>& p) {
+            if (!region.shape->inside(p) || !keptBySymmetry(spec, p)) return;
+            for (std::size_t earlier = 0; earlier < r; ++earlier)
+                if (spec.fluid[earlier].shape->inside(p)) return;
+            for (const auto& s : region.subtract)
+                if (s->inside(p)) return;
+            for (const auto& b : spec.bodies)
+                if (b.shape->inside(p)) return;
+            if (spec.tank && !spec.tank->shape->inside(p))
+                fail(region.where + ": fluid region '" + region.name + "' reaches outside the tank (" +
+                     spec.tank->where + "): the point " + format<D>(p) + " is in the region but not in the tank");
+            fluid.add(p, region.velocity, Vec<D>::Zero());
+            regionOf.push_back(static_cast<int>(r));
+            ++count;
+        });
+        if (count == 0)
+            fail(region.where + ": fluid region '" + region.name +
+                 "' holds no particles (it is covered by earlier regions, subtracted shapes or bodies, "
+                 "or lies on the removed side of the symmetry plane)");
+    }
+    return fluid;
+}
+
+template <int D>
+SetBuilder<D> buildWalls(const GenerationSpec<D>& spec) {
+    SetBuilder<D> walls;
+    const Tank<D>& tank = *spec.tank;
+    const Real thickness = spec.layers * spec.dx();
+    spec.lattice.forEach(grown(tank.shape->bounds(), thickness), [&](const Vec<D>& p) {
+        const Real d = tank.shape->signedDistance(p);
+        if (d < 0 || d > thickness + 1e-9 * spec.dx() || aboveOpenTop(tank, p) || !keptBySymmetry(spec, p)) return;
+        walls.add(p, Vec<D>::Zero(), -tank.shape->outwardNormal(p));
+    });
+    return walls;
+}
+
+template <int D>
+SetBuilder<D> buildBody(const GenerationSpec<D>& spec, const BodyShape<D>& body) {
+    SetBuilder<D> particles;
+    const Real thickness = spec.layers * spec.dx();
+    spec.lattice.forEach(body.shape->bounds(), [&](const Vec<D>& p) {
+        const Real d = body.shape->signedDistance(p);
+        if (d >= 0 || d < -thickness - 1e-9 * spec.dx() || !keptBySymmetry(spec, p)) return;
+        if (spec.tank && !spec.tank->shape->inside(p) && !aboveOpenTop(*spec.tank, p))
+            fail(body.where + ": body '" + body.name + "' reaches into the tank wall (" + spec.tank->where +
+                 ") at " + format<D>(p));
+        particles.add(p, Vec<D>::Zero(), body.shape->outwardNormal(p));
+    });
+    if (particles.position.empty())
+        fail(body.where + ": body '" + body.name + "' holds no particles (is it on the removed side of the symmetry plane?)");
+    return particles;
+}
+
+// Two bodies overlap when a point of a lattice twice as fine lies inside both
+template <int D>
+void checkBodiesApart(const GenerationSpec<D>& spec) {
+    Lattice<D> fine = spec.lattice;
+    fine.dx *= 0.5;
+    for (std::size_t a = 0; a < spec.bodies.size(); ++a)
+        for (std::size_t b = a + 1; b < spec.bodies.size(); ++b) {
+            const auto& A = spec.bodies[a];
+            const auto& B = spec.bodies[b];
+            BoundBox<D> box{A.shape->bounds().min.cwiseMax(B.shape->bounds().min),
+                            A.shape->bounds().max.cwiseMin(B.shape->bounds().max)};
+            if ((box.max - box.min).minCoeff() < 0) continue;
+            fine.forEach(box, [&](const Vec<D>& p) {
+                if (A.shape->inside(p) && B.shape->inside(p))
+                    fail(B.where + ": body '" + B.name + "' overlaps body '" + A.name + "' (" + A.where + ") at " +
+                         format<D>(p));
+            });
+        }
+}
+
+}  // namespace
+
+template <int D>
+std::vector<ParticleSet> generateParticles(const GenerationSpec<D>& spec) {
+    checkBodiesApart(spec);
+    const Real mass = spec.eos.rho0 * std::pow(spec.dx(), D);
+
+    std::vector<int> regionOf;
+    std::vector<ParticleSet> sets;
+    sets.push_back(fillFluid(spec, regionOf).build("fluid", SetKind::fluid, mass));
+    if (spec.tank) {
+        ParticleSet walls = buildWalls(spec).build("walls", SetKind::wall, mass);
+        if (walls.size() > 0) sets.push_back(std::move(walls));
+    }
+    for (const auto& body : spec.bodies) {
+        ParticleSet set = buildBody(spec, body).build(body.name, SetKind::body, mass);
+        set.attributes()["referencePoint"] = std::vector<Real>(body.referencePoint.data(), body.referencePoint.data() + D);
+        sets.push_back(std::move(set));
+    }
+    setInitialPressure(spec, regionOf, sets);
+    return sets;
+}
+
+template std::vector<ParticleSet> generateParticles<1>(const GenerationSpec<1>&);
+template std::vector<ParticleSet> generateParticles<2>(const GenerationSpec<2>&);
+template std::vector<ParticleSet> generateParticles<3>(const GenerationSpec<3>&);
+
+}  // namespace sph

@@ -1,0 +1,26 @@
+#pragma once
+// Description
+//     Builds the initial particle sets of a case from its GenerationSpec:
+//       fluid  - lattice points inside the fluid regions, minus subtracted shapes and bodies;
+//       walls  - lattice points outside the tank within `layers` dx of its surface
+//                (none above an open top);
+//       <body> - for each rigid body, lattice points inside its shape within `layers` dx of
+//                its surface, with the body's referencePoint as a set attribute.
+//     Every particle has mass rho0 dx^D. Walls and bodies carry the unit normal of the solid
+//     surface pointing into the fluid. With gravity on, fluid pressure is hydrostatic below
+//     each region's free surface, walls and bodies take the pressure of the nearest fluid
+//     particle continued hydrostatically, and density follows from the equation of state.
+//     Bad geometry (fluid outside the tank, overlapping bodies, a body in a wall, an empty
+//     region) throws an Error naming the dictionary entry.
+
+#include "generation/GenerationSpec.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <vector>
+
+namespace sph {
+
+template <int D>
+std::vector<ParticleSet> generateParticles(const GenerationSpec<D>& spec);
+
+}  // namespace sph

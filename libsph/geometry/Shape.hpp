@@ -1,0 +1,48 @@
+#pragma once
+// Description
+//     A region of space in D dimensions, known by its signed distance (negative inside).
+//     Used to fill fluid regions, to build wall layers outside the tank and body layers
+//     inside a body. Shapes are made from a dictionary entry by makeShape; its 'type' picks
+//     one of the registered shapes: box, circle (a sphere in 3D), polygon and wedge (2D).
+
+#include "core/Types.hpp"
+
+#include <memory>
+#include <string>
+
+namespace sph {
+
+class Dictionary;
+
+template <int D>
+struct BoundBox {
+    Vec<D> min, max;
+};
+
+template <int D>
+class Shape {
+public:
+    virtual ~Shape() = default;
+
+    //- Distance to the surface, negative inside
+    virtual Real signedDistance(const Vec<D>& p) const = 0;
+    virtual BoundBox<D> bounds() const = 0;
+    //- Length, area or volume
+    virtual Real volume() const = 0;
+    //- Smallest extent of the shape: a particle spacing must resolve it
+    virtual Real featureSize() const = 0;
+    virtual Vec<D> centroid() const = 0;
+
+    bool inside(const Vec<D>& p) const { return signedDistance(p) < 0; }
+    //- Unit normal of the nearest surface, pointing out of the shape
+    Vec<D> outwardNormal(const Vec<D>& p) const;
+
+    //- Where the shape was defined (dictionary location) and its type, for messages
+    std::string where, type;
+};
+
+//- Construct the shape an entry describes ({type: box, min: ..., max: ...})
+template <int D>
+std::unique_ptr<Shape<D>> makeShape(const Dictionary& entry);
+
+}  // namespace sph

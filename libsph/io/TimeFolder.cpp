@@ -1,0 +1,51 @@
+#include "io/TimeFolder.hpp"
+
+#include "core/Error.hpp"
+#include "io/TimeSeries.hpp"
+#include "io/VtpFile.hpp"
+
+#include <algorithm>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace sph {
+
+void writeTimeFolder(const Case& c, const std::string& timeName, Real time, const std::vector<ParticleSet>& sets) {
+    const std::string tag = std::to_string(::getpid());
+    const fs::path final = c.timePath(timeName);
+    const fs::path staging = c.root() / ("." + timeName + ".writing." + tag);
+    const fs::path previous = c.root() / ("." + timeName + ".previous." + tag);
+    try {
+        fs::create_directory(staging);
+        for (const auto& set : sets) writeVtp(set, time, staging / (set.name() + ".vtp"));
+        if (fs::exists(final)) fs::rename(final, previous);
+        fs::rename(staging, final);
+        fs::remove_all(previous);
+    } catch (const fs::filesystem_error& e) {
+        std::error_code ec;
+        fs::remove_all(staging, ec);
+        if (!fs::exists(final) && fs::exists(previous)) fs::rename(previous, final, ec);
+        fail("cannot write time folder " + final.string() + ": " + e.what());
+    } catch (...) {
+        std::error_code ec;
+        fs::remove_all(staging, ec);
+        throw;
+    }
+    writeTimeSeries(c);
+}
+
+std::vector<ParticleSet> readTimeFolder(const Case& c, const std::string& timeName, Real* time) {
+    const fs::path folder = c.timePath(timeName);
+    if (!fs::is_directory(folder)) fail("no time folder " + folder.string());
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(folder))
+        if (entry.path().extension() == ".vtp") files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    if (files.empty()) fail(folder.string() + " holds no particle sets (.vtp)");
+    std::vector<ParticleSet> sets;
+    for (const auto& f : files) sets.push_back(readVtp(f, time));
+    return sets;
+}
+
+}  // namespace sph

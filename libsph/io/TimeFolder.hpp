@@ -1,0 +1,20 @@
+#pragma once
+// Description
+//     Writing and reading a whole time folder: one <set>.vtp per particle set. A folder is
+//     written beside its final name and swapped in only when complete, so a failure never
+//     leaves a half-written or emptied time folder; the .pvd series are then rebuilt.
+
+#include "case/Case.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <string>
+#include <vector>
+
+namespace sph {
+
+void writeTimeFolder(const Case& c, const std::string& timeName, Real time, const std::vector<ParticleSet>& sets);
+
+//- Every set in a time folder, sorted by name
+std::vector<ParticleSet> readTimeFolder(const Case& c, const std::string& timeName, Real* time = nullptr);
+
+}  // namespace sph

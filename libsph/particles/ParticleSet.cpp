@@ -1,0 +1,76 @@
+#include "particles/ParticleSet.hpp"
+
+#include "core/Error.hpp"
+
+namespace sph {
+
+std::string kindName(SetKind kind) {
+    switch (kind) {
+        case SetKind::fluid: return "fluid";
+        case SetKind::wall: return "wall";
+        case SetKind::body: return "body";
+    }
+    return "";
+}
+
+SetKind kindFromName(const std::string& name) {
+    if (name == "fluid") return SetKind::fluid;
+    if (name == "wall") return SetKind::wall;
+    if (name == "body") return SetKind::body;
+    fail("unknown particle set kind '" + name + "' (expected fluid, wall or body)");
+}
+
+ParticleSet::ParticleSet(std::string name, SetKind kind, int dimension)
+    : name_(std::move(name)), kind_(kind), dimension_(dimension) {
+    if (dimension < 1 || dimension > 3) fail("particle set '" + name_ + "': dimension must be 1, 2 or 3");
+}
+
+ParticleSet ParticleSet::withStandardFields(std::string name, SetKind kind, int dimension, std::size_t n) {
+    ParticleSet set(std::move(name), kind, dimension);
+    set.addField("position", "m", dimension);
+    set.addField("velocity", "m/s", dimension);
+    set.addField("density", "kg/m^3", 1);
+    set.addField("pressure", "Pa", 1);
+    set.addField("mass", "kg", 1);
+    if (kind != SetKind::fluid) set.addField("normal", "1", dimension);
+    set.resize(n);
+    return set;
+}
+
+Field& ParticleSet::addField(const std::string& name, const std::string& unit, int components) {
+    if (hasField(name)) fail("particle set '" + name_ + "': field '" + name + "' registered twice");
+    if (components != 1 && components != dimension_)
+        fail("particle set '" + name_ + "': field '" + name + "' must have 1 or " + std::to_string(dimension_) +
+             " components");
+    fields_.push_back({name, unit, components, std::vector<Real>(size_ * components, Real(0))});
+    return fields_.back();
+}
+
+bool ParticleSet::hasField(const std::string& name) const {
+    for (const auto& f : fields_)
+        if (f.name == name) return true;
+    return false;
+}
+
+Field& ParticleSet::field(const std::string& name) {
+    return const_cast<Field&>(static_cast<const ParticleSet&>(*this).field(name));
+}
+
+const Field& ParticleSet::field(const std::string& name) const {
+    for (const auto& f : fields_)
+        if (f.name == name) return f;
+    fail("particle set '" + name_ + "' has no field '" + name + "'");
+}
+
+void ParticleSet::resize(std::size_t n) {
+    size_ = n;
+    for (auto& f : fields_) f.values.resize(n * f.components, Real(0));
+}
+
+std::size_t ParticleSet::bytes() const {
+    std::size_t b = 0;
+    for (const auto& f : fields_) b += f.values.size() * sizeof(Real);
+    return b;
+}
+
+}  // namespace sph

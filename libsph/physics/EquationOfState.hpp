@@ -1,0 +1,35 @@
+#pragma once
+// Description
+//     Equations of state of weakly compressible SPH, p(rho) and its inverse rho(p).
+//     Tait:   p = B ((rho/rho0)^gamma - 1) + pb,  B = rho0 c0^2 / gamma
+//     linear: p = c0^2 (rho - rho0) + pb
+//     pb is the background pressure. Read from constant/fluidProperties (equationOfState).
+
+#include "core/Types.hpp"
+
+#include <cmath>
+
+namespace sph {
+
+class Dictionary;
+
+struct EquationOfState {
+    enum class Type { tait, linear } type = Type::tait;
+    Real rho0 = 1000, c0 = 1, gamma = 7, backgroundPressure = 0;
+
+    //- From constant/fluidProperties
+    static EquationOfState fromProperties(const Dictionary& fluidProperties);
+
+    Real pressure(Real rho) const {
+        if (type == Type::linear) return c0 * c0 * (rho - rho0) + backgroundPressure;
+        const Real B = rho0 * c0 * c0 / gamma;
+        return B * (std::pow(rho / rho0, gamma) - 1) + backgroundPressure;
+    }
+    Real density(Real p) const {
+        if (type == Type::linear) return rho0 + (p - backgroundPressure) / (c0 * c0);
+        const Real B = rho0 * c0 * c0 / gamma;
+        return rho0 * std::pow((p - backgroundPressure) / B + 1, 1 / gamma);
+    }
+};
+
+}  // namespace sph
