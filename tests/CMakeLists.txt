@@ -1,6 +1,6 @@
 include(GoogleTest)
 file(GLOB_RECURSE SPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unitTests ${SPH_UNIT_TESTS})
-target_link_libraries(unitTests PRIVATE sph GTest::gtest GTest::gtest_main)
+target_link_libraries(unitTests PRIVATE sph GTest::gmock GTest::gtest GTest::gtest_main)
 target_compile_definitions(unitTests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(unitTests PROPERTIES ENVIRONMENT "SPH_ETC=${PROJECT_SOURCE_DIR}/etc")

@@ -84,7 +84,7 @@ void setInitialPressure(const GenerationSpec<D>& spec, const std::vector<int>& r
     for (std::size_t i = 0; i < fluid.size(); ++i)
         setState(fluid, i, pb + eos.rho0 * g * std::max<Real>(0, level[regionOf[i]] - height(fluid, i)));
 
-    const NearestFluid<D> nearest(fluid, spec.support);
+    const NearestFluid<D> nearest(fluid, (spec.layers + 1) * spec.dx());
     for (std::size_t s = 1; s < sets.size(); ++s)
         for (std::size_t i = 0; i < sets[s].size(); ++i) {
             const long f = nearest.find(sets[s].vec<D>("position", i));

@@ -2,7 +2,8 @@
 // Description
 //     Quintic spline kernel (Morris, Fox & Zhu 1997), support radius 3h.
 //     W = sigma [(3-q)^5 - 6(2-q)^5 + 15(1-q)^5] (terms where positive),
-//     sigma = 1/(120h), 7/(478 pi h^2), 3/(359 pi h^3) in 1D, 2D, 3D.
+//     sigma = 1/(120h), 7/(478 pi h^2), 1/(120 pi h^3) in 1D, 2D, 3D (the 3D value
+//     3/(359 pi h^3) quoted in some texts integrates to 1.0028, not 1).
 
 #include "core/Types.hpp"
 
@@ -18,7 +19,7 @@ struct QuinticSpline {
     static Real sigma(Real h) {
         if constexpr (D == 1) return 1.0 / (120.0 * h);
         if constexpr (D == 2) return 7.0 / (478.0 * M_PI * h * h);
-        return 3.0 / (359.0 * M_PI * h * h * h);
+        return 1.0 / (120.0 * M_PI * h * h * h);
     }
     template <int D>
     static Real W(Real r, Real h) {
