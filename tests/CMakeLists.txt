@@ -4,3 +4,25 @@ add_executable(unitTests ${SPH_UNIT_TESTS})
 target_link_libraries(unitTests PRIVATE sph GTest::gmock GTest::gtest GTest::gtest_main)
 target_compile_definitions(unitTests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(unitTests PROPERTIES ENVIRONMENT "SPH_ETC=${PROJECT_SOURCE_DIR}/etc")
+
+# Command-line behaviour of sphGenerate, Allrun and Allclean
+add_test(NAME sphGenerateCommandLine
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphGenerateCli.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+
+# Our .vtp/.pvd output read with VTK's own Python readers (Debian python3-vtk9)
+add_test(NAME readOutputWithVtkPython
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/readWithVtk.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+
+# doc/dictionaries.md is exactly what sphDictionaryDoc prints from the schemas
+add_test(NAME dictionaryReferenceUpToDate
+         COMMAND sh -c "SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphDictionaryDoc' | diff -u '${PROJECT_SOURCE_DIR}/doc/dictionaries.md' - && echo up to date")
+
+# Every tutorial's dictionaries are valid and its particles generate (in a copy of the case)
+file(GLOB SPH_TUTORIALS LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/tutorials/*)
+foreach(tutorial ${SPH_TUTORIALS})
+  if(EXISTS ${tutorial}/system/sphGenerateDict)
+    get_filename_component(name ${tutorial} NAME)
+    add_test(NAME tutorial_${name}_generate
+             COMMAND sh -c "d=$(mktemp -d) && cp -r '${tutorial}/system' '${tutorial}/constant' \"$d\" && SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphGenerate' -case \"$d\"; s=$?; rm -rf \"$d\"; exit $s")
+  endif()
+endforeach()

@@ -96,7 +96,10 @@ std::vector<TimeFolder> selectTimes(const std::vector<TimeFolder>& times, const 
             lo = a.empty() ? -HUGE_VAL : number(a);
             hi = b.empty() ? HUGE_VAL : number(b);
         }
-        const Real tolerance = 1e-12 * std::max<Real>(1, std::max(std::fabs(lo), std::fabs(hi)));
+        Real scale = 1;
+        for (const Real end : {lo, hi})
+            if (std::isfinite(end)) scale = std::max(scale, std::fabs(end));
+        const Real tolerance = 1e-12 * scale;
         for (const auto& t : times)
             if (t.value >= lo - tolerance && t.value <= hi + tolerance) {
                 bool seen = false;

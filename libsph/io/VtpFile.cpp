@@ -29,6 +29,12 @@ vtkSmartPointer<T> make() {
     return vtkSmartPointer<T>::New();
 }
 
+// VTK's errors reach the user as an Error naming the file, not as console output
+struct QuietVtk {
+    QuietVtk() { vtkObject::GlobalWarningDisplayOff(); }
+};
+const QuietVtk quietVtk;
+
 // Collects VTK's error messages so that they become an Error instead of console output
 struct ErrorCatcher {
     std::string message;
@@ -137,7 +143,7 @@ ParticleSet readVtp(const fs::path& file, Real* time) {
     ErrorCatcher errors(reader);
     reader->SetFileName(file.c_str());
     reader->Update();
-    if (!errors.message.empty()) fail("cannot read " + file.string() + ": " + errors.message);
+    if (!errors.message.empty() || reader->GetErrorCode() != 0) fail("cannot read " + file.string() + ": " + (errors.message.empty() ? "not a VTK PolyData file" : errors.message));
     vtkPolyData* poly = reader->GetOutput();
     vtkFieldData* fd = poly->GetFieldData();
     auto* dimArray = vtkIntArray::SafeDownCast(fd->GetAbstractArray("dimension"));

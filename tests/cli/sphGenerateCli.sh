@@ -1,0 +1,58 @@
+#!/bin/bash
+# sphGenerate from the command line: exit status, error messages naming file and key, and
+# a case whose 0/ survives every failed run untouched. Also the Allrun/Allclean functions.
+# Usage: sphGenerateCli.sh <bin dir> <source dir>
+set -u
+bin=$1; src=$2
+export SPH_ETC="$src/etc" PATH="$bin:$PATH"
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+failures=0
+check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; failures=$((failures + 1)); fi; }
+
+cp -r "$src/tutorials/damBreak" "$work/case"
+cd "$work/case" && ./Allclean
+sed -i 's/^dx: .*/dx: 0.05/' system/sphGenerateDict
+
+sphGenerate > out 2>&1; rc=$?
+check "sphGenerate succeeds" "[ $rc -eq 0 ]"
+check "writes 0/fluid.vtp, 0/walls.vtp and the series" "[ -f 0/fluid.vtp ] && [ -f 0/walls.vtp ] && [ -f fluid.pvd ] && [ -f walls.pvd ]"
+check "prints the summary" "grep -q 'fluid  *fluid  *800' out"
+sum() { md5sum 0/*.vtp ./*.pvd; }
+before=$(sum)
+cp system/sphGenerateDict good
+
+failing() {  # failing NAME EXPECTED-TEXT: sphGenerate must fail, say EXPECTED-TEXT, keep 0/
+    sphGenerate > out 2> err; rc=$?
+    check "$1: non-zero exit" "[ $rc -ne 0 ]"
+    check "$1: message names it" "grep -qF -- \"$2\" err || { cat err; false; }"
+    check "$1: 0/ and series untouched" "[ \"\$(sum)\" = \"$before\" ]"
+    cp good system/sphGenerateDict
+}
+sed -i 's/^dx:/dxx:/' system/sphGenerateDict
+failing "unknown key" "system/sphGenerateDict:4: 'dxx': unknown key; did you mean 'dx'?"
+printf 'dx: 0.05\nfluid: [\n' > system/sphGenerateDict
+failing "malformed file" "system/sphGenerateDict:3"
+sed -i 's/max: \[1, 2\]/max: [5, 2]/' system/sphGenerateDict
+failing "fluid outside the tank" "'fluid[0]': fluid region 'column' reaches outside the tank"
+sed -i 's/^dx: .*/dx: 0/' system/sphGenerateDict
+failing "dx out of range" "'dx': value 0 is out of range: expected a value in (0, inf) m"
+mv constant/fluidProperties props
+failing "missing file" "constant/fluidProperties"
+mv props constant/fluidProperties
+
+sphGenerate -help > out; rc=$?
+check "-help exits 0 and shows -case" "[ $rc -eq 0 ] && grep -q -- '-case DIR' out"
+sphGenerate -cse . > out 2> err; rc=$?
+check "unknown option fails with the closest" "[ $rc -ne 0 ] && grep -q \"did you mean '-case'\" err"
+sphGenerate -case "$work/none" > out 2> err; rc=$?
+check "missing case fails" "[ $rc -ne 0 ] && grep -q 'does not exist' err"
+
+./Allclean
+check "Allclean removes 0/, series and logs" "[ ! -e 0 ] && [ ! -e fluid.pvd ] && [ -f system/sphGenerateDict ]"
+./Allrun > out 2>&1; rc=$?
+check "Allrun runs sphGenerate into log.sphGenerate" "[ $rc -eq 0 ] && grep -q 'Wrote' log.sphGenerate"
+./Allrun > out 2>&1; rc=$?
+check "Allrun refuses to rerun over an existing log" "[ $rc -ne 0 ] && grep -q 'remove log.sphGenerate' out"
+
+echo "$failures failure(s)"
+[ $failures -eq 0 ]
