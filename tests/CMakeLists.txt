@@ -13,9 +13,9 @@ add_test(NAME sphGenerateCommandLine
 add_test(NAME readOutputWithVtkPython
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/readWithVtk.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 
-# doc/dictionaries.md is exactly what sphDictionaryDoc prints from the schemas
+# etc/doc/dictionaries.md is exactly what sphDictionaryDoc prints from the schemas
 add_test(NAME dictionaryReferenceUpToDate
-         COMMAND sh -c "SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphDictionaryDoc' | diff -u '${PROJECT_SOURCE_DIR}/doc/dictionaries.md' - && echo up to date")
+         COMMAND sh -c "SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphDictionaryDoc' | diff -u '${PROJECT_SOURCE_DIR}/etc/doc/dictionaries.md' - && echo up to date")
 
 # Every tutorial's dictionaries are valid and its particles generate (in a copy of the case)
 file(GLOB SPH_TUTORIALS LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/tutorials/*)

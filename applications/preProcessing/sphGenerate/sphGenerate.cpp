@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     sph::ArgList args("sphGenerate",
                       "Builds the initial particle sets of a case (fluid, walls, bodies) and writes them to 0/.\n"
                       "Reads system/sphGenerateDict, system/sphSchemes and constant/fluidProperties\n"
-                      "(every key: doc/dictionaries.md, or -listKeys).",
+                      "(every key: etc/doc/dictionaries.md, or -listKeys).",
                       {{"listKeys", "", "print the keys of the dictionaries sphGenerate reads, and exit"}});
     return sph::runApplication(args, argc, argv, [](const sph::ArgList& a) {
         if (a.found("listKeys")) {

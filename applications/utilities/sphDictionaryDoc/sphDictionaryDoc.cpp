@@ -1,6 +1,6 @@
 // Description
 //     Prints the reference of every case dictionary key (Markdown), from the schemas in
-//     etc/caseDicts. doc/dictionaries.md is this output; a test keeps the two equal.
+//     etc/caseDicts. etc/doc/dictionaries.md is this output; a test keeps the two equal.
 
 #include "case/Application.hpp"
 #include "core/EtcFiles.hpp"
@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
         std::sort(names.begin(), names.end());
         std::cout << "# Case dictionaries\n\n"
                      "Every key of every case dictionary, with its type, SI unit, default and allowed values.\n"
-                     "Generated from the schemas in `etc/caseDicts/` by `sphDictionaryDoc > doc/dictionaries.md`;\n"
+                     "Generated from the schemas in `etc/caseDicts/` by `sphDictionaryDoc > etc/doc/dictionaries.md`;\n"
                      "the test `dictionaryReferenceUpToDate` fails when this page and the schemas differ.\n"
                      "A key marked optional may be left out; its description says what its absence means.\n\n";
         for (const auto& name : names) std::cout << sph::documentSchema(name);
