@@ -162,8 +162,13 @@ public:
             fail(locate(file_, value, parent, path) + ": expected a dictionary, found " + describe(value));
         std::vector<std::string> valid = extraKeys;
         for (const auto& k : keys) valid.push_back(k.first.as<std::string>());
+        std::map<std::string, YAML::Node> seen;
         for (const auto& kv : value) {
             const std::string key = kv.first.as<std::string>();
+            if (auto first = seen.find(key); first != seen.end())
+                fail(locate(file_, kv.first, value, joinPath(path, key)) + ": key given twice (first at line " +
+                     std::to_string(lineOf(first->second)) + ")");
+            seen[key] = kv.first;
             bool known = false;
             for (const auto& v : valid) known = known || v == key;
             if (!known) {

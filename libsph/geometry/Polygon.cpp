@@ -12,6 +12,21 @@ Polygon::Polygon(std::vector<Vec<2>> vertices) : vertices_(std::move(vertices)) 
     if (vertices_.size() < 3) fail("a polygon needs at least 3 vertices");
 }
 
+bool Polygon::selfIntersecting() const {
+    auto cross = [](const Vec<2>& a, const Vec<2>& b) { return a.x() * b.y() - a.y() * b.x(); };
+    const std::size_t n = vertices_.size();
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j) {
+            if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbouring edges share a vertex
+            const Vec<2>&p = vertices_[i], &r = vertices_[(i + 1) % n], &q = vertices_[j], &s = vertices_[(j + 1) % n];
+            const Real d1 = cross(r - p, q - p), d2 = cross(r - p, s - p);
+            const Real d3 = cross(s - q, p - q), d4 = cross(s - q, r - q);
+            if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0)
+                return true;
+        }
+    return false;
+}
+
 Real Polygon::signedDistance(const Vec<2>& p) const {
     Real d2 = std::numeric_limits<Real>::max();
     bool inside = false;

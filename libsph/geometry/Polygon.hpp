@@ -22,6 +22,8 @@ public:
     Real featureSize() const override;
     Vec<2> centroid() const override;
     const std::vector<Vec<2>>& vertices() const { return vertices_; }
+    //- Whether two edges that are not neighbours cross
+    bool selfIntersecting() const;
 
 private:
     std::vector<Vec<2>> vertices_;

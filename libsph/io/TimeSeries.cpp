@@ -16,6 +16,11 @@ std::vector<std::string> writeTimeSeries(const Case& c) {
             if (entry.path().extension() == ".vtp")
                 series[entry.path().stem().string()].push_back({t, t.name + "/" + entry.path().filename().string()});
 
+    // a series whose set no time folder holds any more (a body removed from the case) goes
+    for (const auto& entry : fs::directory_iterator(c.root()))
+        if (entry.path().extension() == ".pvd" && !series.count(entry.path().stem().string()))
+            fs::remove(entry.path());
+
     std::vector<std::string> names;
     for (const auto& [set, files] : series) {
         const fs::path file = c.root() / (set + ".pvd");

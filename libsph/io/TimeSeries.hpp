@@ -2,7 +2,8 @@
 // Description
 //     The ParaView time series of a case: one <set>.pvd per particle set at the case root,
 //     listing <time>/<set>.vtp for every time folder that holds that set. Rebuilt from the
-//     folders themselves, so it always matches what is on disk.
+//     folders themselves, so it always matches what is on disk; the series of a set that no
+//     time folder holds any more is removed.
 
 #include "case/Case.hpp"
 

@@ -107,3 +107,7 @@ TEST(dictionary, referenceDocumentsEveryKey) {
         EXPECT_THAT(doc, HasSubstr(key));
     EXPECT_THAT(sph::documentSchema("fluidProperties"), HasSubstr("| `c0` | scalar | m/s | **required** |"));
 }
+
+TEST(dictionary, keyGivenTwiceIsAnError) {
+    EXPECT_THAT(errorOf("dx: 0.1\n" + fluid + "dx: 0.2\n"), HasSubstr(":4: 'dx': key given twice (first at line 1)"));
+}

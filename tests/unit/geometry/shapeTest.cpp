@@ -57,3 +57,9 @@ TEST(shape, wedgeGeometry) {
     EXPECT_NEAR((wedge.outwardNormal(onFace + Vec<2>(0, -1e-4)) - Vec<2>(std::sin(M_PI / 6), -std::cos(M_PI / 6))).norm(),
                 0, 1e-6);
 }
+
+TEST(shape, selfIntersectingPolygonIsDetected) {
+    EXPECT_TRUE(Polygon({{0, 0}, {1, 1}, {1, 0}, {0, 1}}).selfIntersecting());  // a bow tie
+    EXPECT_FALSE(Polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}).selfIntersecting());
+    EXPECT_FALSE(Polygon(wedgeVertices(Vec<2>(0, 0), 1, 20)).selfIntersecting());
+}
