@@ -8,3 +8,4 @@ endfunction()
 
 sph_application(sphGenerate preProcessing/sphGenerate/sphGenerate.cpp)
 sph_application(sphDictionaryDoc utilities/sphDictionaryDoc/sphDictionaryDoc.cpp)
+sph_application(sphSolve solvers/sphSolve/sphSolve.cpp)

@@ -32,3 +32,39 @@ keys:
     range: "[1, 17]"
     default: 6
     doc: significant digits of time folder names
+  CFL:
+    type: scalar
+    range: "(0, 1]"
+    default: 0.25
+    doc: "acoustic Courant number: dt <= CFL h / (c0 + |v|max)"
+  maxDeltaT:
+    type: scalar
+    unit: s
+    range: "(0, inf)"
+    optional: true
+    doc: largest time step (absent - no limit beyond the stability conditions)
+  nThreads:
+    type: integer
+    range: "[0, 1024]"
+    default: 0
+    doc: OpenMP threads (0 - OMP_NUM_THREADS or all cores)
+  logInterval:
+    type: integer
+    range: "[1, inf)"
+    default: 200
+    doc: steps between log lines
+  domain:
+    type: dict
+    optional: true
+    doc: >-
+      the box particles must stay in (a particle leaving it stops the run); absent - the
+      bounding box of the initial particles grown by a quarter of its size on every side
+    keys:
+      min: {type: vector, unit: m, required: true, doc: lower corner}
+      max: {type: vector, unit: m, required: true, doc: upper corner}
+  limits:
+    type: dict
+    doc: bounds whose violation stops the run as a blow-up
+    keys:
+      densityRatio: {type: scalar, range: "(1, inf)", default: 1.5, doc: "rho / rho0 must stay within [1 / densityRatio, densityRatio]"}
+      speed: {type: scalar, unit: m/s, range: "(0, inf)", optional: true, doc: "largest particle speed (absent - c0)"}

@@ -12,3 +12,62 @@ keys:
     range: "[0.5, 4]"
     default: 1.3
     doc: smoothing length h in units of the particle spacing dx
+  density:
+    type: word
+    choices: [continuity]
+    default: continuity
+    doc: "density from the continuity equation (summation comes with the shock tube)"
+  pressureGradient:
+    type: word
+    choices: [symmetric, squared]
+    default: symmetric
+    doc: "(p_i + p_j) / (rho_i rho_j), or p_i / rho_i^2 + p_j / rho_j^2"
+  viscosity:
+    type: select
+    default: {type: artificial}
+    doc: viscous term of the momentum equation
+    types:
+      none:
+        doc: inviscid
+        keys: {}
+      artificial:
+        doc: "Monaghan artificial viscosity, Pi = (-alpha c mu + beta mu^2) / rho_ij on approaching pairs"
+        keys:
+          alpha: {type: scalar, range: "[0, 10]", default: 0.02, doc: linear coefficient}
+          beta: {type: scalar, range: "[0, 10]", default: 0, doc: quadratic coefficient}
+  densityDiffusion:
+    type: select
+    default: {type: fourtakas}
+    doc: delta-SPH density diffusion between fluid particles
+    types:
+      none:
+        doc: no diffusion
+        keys: {}
+      molteniColagrossi:
+        doc: Molteni & Colagrossi 2009
+        keys:
+          delta: {type: scalar, range: "[0, 1]", default: 0.1, doc: diffusion coefficient}
+      fourtakas:
+        doc: Fourtakas et al. 2019 (Molteni-Colagrossi less its hydrostatic part)
+        keys:
+          delta: {type: scalar, range: "[0, 1]", default: 0.1, doc: diffusion coefficient}
+  wallBoundary:
+    type: select
+    default: {type: adami}
+    doc: treatment of wall and body particles
+    types:
+      adami:
+        doc: "generalised wall boundary (Adami, Hu & Adams 2012): pressure extrapolated from the fluid"
+        keys:
+          slip: {type: word, choices: [noSlip, freeSlip], default: noSlip, doc: "viscous term with walls on (noSlip) or off (freeSlip)"}
+  integrator:
+    type: word
+    choices: [kickDriftKick]
+    default: kickDriftKick
+    doc: "kick-drift-kick (velocity Verlet): one force evaluation per step"
+  timeStep:
+    type: dict
+    doc: "dt = min(CFL h / (c0 + |v|max), forceCoefficient sqrt(h / |a|max), viscousCoefficient h^2 / nu); CFL is in controlDict"
+    keys:
+      forceCoefficient: {type: scalar, range: "(0, 1]", default: 0.25, doc: coefficient of the force condition}
+      viscousCoefficient: {type: scalar, range: "(0, 1]", default: 0.125, doc: coefficient of the viscous condition}

@@ -154,6 +154,7 @@ std::vector<ParticleSet> generateParticles(const GenerationSpec<D>& spec) {
         sets.push_back(std::move(set));
     }
     setInitialPressure(spec, regionOf, sets);
+    for (auto& set : sets) set.attributes()["particleSpacing"] = {spec.dx()};
     return sets;
 }
 

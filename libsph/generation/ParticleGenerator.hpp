@@ -6,7 +6,7 @@
 //                (none above an open top);
 //       <body> - for each rigid body, lattice points inside its shape within `layers` dx of
 //                its surface, with the body's referencePoint as a set attribute.
-//     Every particle has mass rho0 dx^D. Walls and bodies carry the unit normal of the solid
+//     Every particle has mass rho0 dx^D; every set carries dx as its particleSpacing attribute. Walls and bodies carry the unit normal of the solid
 //     surface pointing into the fluid. With gravity on, fluid pressure is hydrostatic below
 //     each region's free surface, walls and bodies take the pressure of the nearest fluid
 //     particle continued hydrostatically, and density follows from the equation of state.

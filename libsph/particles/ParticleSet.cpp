@@ -67,6 +67,18 @@ void ParticleSet::resize(std::size_t n) {
     for (auto& f : fields_) f.values.resize(n * f.components, Real(0));
 }
 
+void ParticleSet::reorder(const std::vector<Label>& order) {
+    if (order.size() != size_) fail("particle set '" + name_ + "': reorder needs one index per particle");
+    for (auto& f : fields_) {
+        const int c = f.components;
+        scratch_.resize(f.values.size());
+#pragma omp parallel for schedule(static)
+        for (std::size_t k = 0; k < size_; ++k)
+            for (int d = 0; d < c; ++d) scratch_[k * c + d] = f.values[order[k] * c + d];
+        f.values.swap(scratch_);
+    }
+}
+
 std::size_t ParticleSet::bytes() const {
     std::size_t b = 0;
     for (const auto& f : fields_) b += f.values.size() * sizeof(Real);

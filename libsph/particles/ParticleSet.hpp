@@ -52,6 +52,11 @@ public:
 
     //- Resize every field to n particles (new entries zero)
     void resize(std::size_t n);
+    //- Permute every field: particle k becomes the old particle order[k]
+    void reorder(const std::vector<Label>& order);
+    //- Start of a field's values
+    Real* data(const std::string& name) { return field(name).values.data(); }
+    const Real* data(const std::string& name) const { return field(name).values.data(); }
 
     //- Typed view of a vector field's particle i
     template <int D>
@@ -76,6 +81,7 @@ private:
     std::size_t size_ = 0;
     std::vector<Field> fields_;
     std::map<std::string, std::vector<Real>> attributes_;
+    std::vector<Real> scratch_;
 };
 
 }  // namespace sph

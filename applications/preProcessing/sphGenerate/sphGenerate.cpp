@@ -38,7 +38,7 @@ void generate(const sph::Case& c) {
 
     const auto times = c.times();
     sph::writeTimeFolder(c, "0", 0.0, sets);
-    std::printf("Wrote %s/0/ and the .pvd series\n", c.root().string().c_str());
+    std::printf("Wrote %s and the .pvd series\n", std::filesystem::absolute(c.timePath("0")).lexically_normal().string().c_str());
     for (const auto& t : times)
         if (t.value > 0) {
             std::printf("Warning: later time folders (from %s on) hold results of earlier particles\n", t.name.c_str());

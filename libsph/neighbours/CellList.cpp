@@ -1,0 +1,56 @@
+#include "neighbours/CellList.hpp"
+
+#include "core/Error.hpp"
+
+#include <cmath>
+
+namespace sph {
+
+template <int D>
+CellGrid<D> CellGrid<D>::cover(const BoundBox<D>& domain, Real cellSize) {
+    CellGrid g;
+    g.origin = domain.min;
+    g.size = cellSize;
+    for (int d = 0; d < D; ++d) {
+        g.n[d] = std::max<long>(1, static_cast<long>(std::ceil((domain.max[d] - domain.min[d]) / cellSize)));
+    }
+    if (static_cast<double>(g.count()) > 5e8) fail("the domain holds more than 5e8 neighbour cells: is it far too large?");
+    return g;
+}
+
+template <int D>
+long CellList<D>::build(const CellGrid<D>& grid, const Real* x, std::size_t n) {
+    cell_.resize(n);
+    long outside = -1;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        cell_[i] = grid.cellOf(x + i * D);
+        if (cell_[i] < 0) {
+#pragma omp critical
+            outside = static_cast<long>(i);
+        }
+    }
+    if (outside >= 0) return outside;
+    const long cells = grid.count();
+    start_.assign(static_cast<std::size_t>(cells) + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) ++start_[cell_[i] + 1];
+    for (long c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+    std::vector<Label> next(start_.begin(), start_.end() - 1);
+    order_.resize(n);
+    sortedCell_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Label k = next[cell_[i]]++;
+        order_[k] = static_cast<Label>(i);
+        sortedCell_[k] = cell_[i];
+    }
+    return -1;
+}
+
+template struct CellGrid<1>;
+template struct CellGrid<2>;
+template struct CellGrid<3>;
+template class CellList<1>;
+template class CellList<2>;
+template class CellList<3>;
+
+}  // namespace sph

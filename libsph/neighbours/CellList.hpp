@@ -1,0 +1,88 @@
+#pragma once
+// Description
+//     Linked cells for the neighbour search, built by a counting sort (as Cabana does): each
+//     particle's cell, a count per cell, an exclusive scan to cell starts, then a stable
+//     scatter to cell order. The set is then permuted into that order, so the particles of a
+//     cell, and of a row of adjacent cells, are contiguous in memory: the pair loop visits
+//     3^(D-1) contiguous ranges per particle. Cells are one kernel support wide and cover
+//     the case's domain; a particle outside it is reported, not dropped.
+
+#include "core/Types.hpp"
+#include "geometry/Shape.hpp"
+
+#include <array>
+#include <vector>
+
+namespace sph {
+
+template <int D>
+struct CellGrid {
+    Vec<D> origin;
+    Real size = 1;
+    std::array<long, D> n{};
+
+    //- Cells of at least cellSize covering the domain
+    static CellGrid cover(const BoundBox<D>& domain, Real cellSize);
+    long count() const {
+        long c = 1;
+        for (int d = 0; d < D; ++d) c *= n[d];
+        return c;
+    }
+    //- Cell index of p, or -1 outside the grid
+    long cellOf(const Real* p) const {
+        long index = 0, stride = 1;
+        for (int d = 0; d < D; ++d) {
+            const long k = static_cast<long>(std::floor((p[d] - origin[d]) / size));
+            if (k < 0 || k >= n[d]) return -1;
+            index += k * stride;
+            stride *= n[d];
+        }
+        return index;
+    }
+    std::array<long, D> coordinates(long cell) const {
+        std::array<long, D> k;
+        for (int d = 0; d < D; ++d) k[d] = cell % n[d], cell /= n[d];
+        return k;
+    }
+};
+
+template <int D>
+class CellList {
+public:
+    //- Sort n particles at positions x (D per particle) into grid cells. Returns -1, or the
+    //  index of a particle outside the grid (the list is then not usable)
+    long build(const CellGrid<D>& grid, const Real* x, std::size_t n);
+
+    //- order()[k]: the particle that goes to place k in cell order
+    const std::vector<Label>& order() const { return order_; }
+    //- Particles of cell c are [start()[c], start()[c + 1]) once the set is in cell order
+    const std::vector<Label>& start() const { return start_; }
+    const std::vector<long>& cellOfParticle() const { return sortedCell_; }
+
+private:
+    std::vector<long> cell_, sortedCell_;
+    std::vector<Label> order_, start_;
+};
+
+//- Call f(begin, end) for the contiguous index ranges of the 3^D cells around cell
+template <int D, class F>
+inline void forNeighbourRanges(const CellGrid<D>& grid, const std::vector<Label>& start, long cell, F&& f) {
+    const auto k = grid.coordinates(cell);
+    const long x0 = std::max<long>(k[0] - 1, 0), x1 = std::min<long>(k[0] + 1, grid.n[0] - 1);
+    if constexpr (D == 1) {
+        f(start[x0], start[x1 + 1]);
+    } else if constexpr (D == 2) {
+        for (long y = std::max<long>(k[1] - 1, 0); y <= std::min<long>(k[1] + 1, grid.n[1] - 1); ++y) {
+            const long row = y * grid.n[0];
+            f(start[row + x0], start[row + x1 + 1]);
+        }
+    } else {
+        for (long z = std::max<long>(k[2] - 1, 0); z <= std::min<long>(k[2] + 1, grid.n[2] - 1); ++z)
+            for (long y = std::max<long>(k[1] - 1, 0); y <= std::min<long>(k[1] + 1, grid.n[1] - 1); ++y) {
+                const long row = (z * grid.n[1] + y) * grid.n[0];
+                f(start[row + x0], start[row + x1 + 1]);
+            }
+    }
+}
+
+}  // namespace sph

@@ -1,0 +1,25 @@
+#pragma once
+// Description
+//     Monaghan's artificial viscosity (Monaghan 1992), acting on approaching pairs only:
+//       Pi_ij = (-alpha c mu_ij + beta mu_ij^2) / rho_ij   when v_ij . r_ij < 0, else 0
+//       mu_ij = h v_ij . r_ij / (r_ij^2 + 0.01 h^2)
+//     with c the speed of sound and rho_ij the mean density; dv_i/dt += -m_j Pi_ij grad_i W_ij.
+//     (sphSchemes: viscosity {type: artificial, alpha, beta})
+
+#include "core/Types.hpp"
+
+namespace sph {
+
+struct ArtificialViscosity {
+    Real alpha = 0.02, beta = 0, c = 1, h = 1;
+
+    template <int D>
+    Real pi(const Vec<D>& vIJ, const Vec<D>& rIJ, Real r2, Real rhoI, Real rhoJ) const {
+        const Real vr = vIJ.dot(rIJ);
+        if (vr >= 0) return 0;
+        const Real mu = h * vr / (r2 + 0.01 * h * h);
+        return (-alpha * c * mu + beta * mu * mu) * 2 / (rhoI + rhoJ);
+    }
+};
+
+}  // namespace sph

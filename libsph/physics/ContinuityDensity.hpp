@@ -1,0 +1,18 @@
+#pragma once
+// Description
+//     Continuity equation for the density (Monaghan 1992; Liu & Liu 2003, eq. 4.31 form):
+//       d rho_i / dt = rho_i sum_j (m_j / rho_j) (v_i - v_j) . grad_i W_ij
+
+#include "core/Types.hpp"
+
+namespace sph {
+
+struct ContinuityDensity {
+    //- Contribution of neighbour j to d rho_i / dt
+    template <int D>
+    static Real rate(Real rhoI, Real mJ, Real rhoJ, const Vec<D>& vIJ, const Vec<D>& gradW) {
+        return rhoI * mJ / rhoJ * vIJ.dot(gradW);
+    }
+};
+
+}  // namespace sph

@@ -1,0 +1,395 @@
+#include "solver/Simulation.hpp"
+
+#include "core/Error.hpp"
+#include "dictionary/Dictionary.hpp"
+#include "io/TimeFolder.hpp"
+#include "io/VtpFile.hpp"
+#include "kernels/Kernels.hpp"
+#include "solver/Interrupt.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <type_traits>
+
+namespace sph {
+
+namespace {
+
+template <int D>
+std::string format(const Real* p) {
+    std::ostringstream s;
+    s << "(";
+    for (int d = 0; d < D; ++d) s << (d ? ", " : "") << p[d];
+    s << ")";
+    return s.str();
+}
+
+template <class F>
+decltype(auto) withPressureGradient(PressureGradientForm form, F&& f) {
+    if (form == PressureGradientForm::squared)
+        return f(std::integral_constant<PressureGradientForm, PressureGradientForm::squared>{});
+    return f(std::integral_constant<PressureGradientForm, PressureGradientForm::symmetric>{});
+}
+
+template <class F>
+decltype(auto) withDiffusion(DensityDiffusionType type, F&& f) {
+    using T = DensityDiffusionType;
+    if (type == T::none) return f(std::integral_constant<T, T::none>{});
+    if (type == T::molteniColagrossi) return f(std::integral_constant<T, T::molteniColagrossi>{});
+    return f(std::integral_constant<T, T::fourtakas>{});
+}
+
+void ensureField(ParticleSet& set, const std::string& name, const std::string& unit, int components, bool& present) {
+    present = set.hasField(name);
+    if (!present) set.addField(name, unit, components);
+}
+
+}  // namespace
+
+template <int D>
+Simulation<D>::Simulation(const Case& c) : case_(c) {
+    control_ = RunControl::read(c);
+    scheme_ = SchemeSettings::read(c);
+    const Dictionary properties = Dictionary::read(c.constant("fluidProperties"), "fluidProperties");
+    eos_ = EquationOfState::fromProperties(properties);
+    gravity_ = properties.vector<D>("gravity");
+
+    const auto times = c.times();
+    if (times.empty()) fail(c.root().string() + ": no time folder to start from: run sphGenerate first");
+    TimeFolder start = times.back();
+    if (!control_.startFromLatest) {
+        bool found = false;
+        for (const auto& t : times)
+            if (std::fabs(t.value - control_.startTime) <= 1e-12 * std::max<Real>(1, std::fabs(t.value))) start = t, found = true;
+        if (!found)
+            fail(c.system("controlDict").string() + ": 'startTime': no time folder for startTime " +
+                 std::to_string(control_.startTime));
+    }
+    sets_ = readTimeFolder(c, start.name, &time_);
+
+    bool haveFluid = false;
+    for (std::size_t s = 0; s < sets_.size(); ++s) {
+        if (sets_[s].dimension() != D) fail(c.timePath(start.name).string() + "/" + sets_[s].name() + ".vtp: not a " + std::to_string(D) + "D set");
+        if (sets_[s].kind() == SetKind::fluid) {
+            if (haveFluid) fail(c.timePath(start.name).string() + ": more than one fluid set");
+            fluid_ = s, haveFluid = true;
+        } else {
+            solids_.push_back(s);
+        }
+    }
+    if (!haveFluid) fail(c.timePath(start.name).string() + ": no fluid set");
+    ParticleSet& fluid = sets_[fluid_];
+    const auto spacing = fluid.attributes().find("particleSpacing");
+    if (spacing == fluid.attributes().end() || spacing->second.empty())
+        fail(c.timePath(start.name).string() + "/fluid.vtp has no particleSpacing attribute: regenerate with sphGenerate");
+    dx_ = spacing->second[0];
+    h_ = scheme_.hdx * dx_;
+
+    bool haveAcceleration = true, present = true;
+    ensureField(fluid, "acceleration", "m/s^2", D, haveAcceleration);
+    ensureField(fluid, "densityRate", "kg/(m^3 s)", 1, present);
+
+    // the domain: controlDict, else the one this run started with, else the particles' box grown
+    auto& attributes = fluid.attributes();
+    if (control_.domain) {
+        const auto& [lo, hi] = *control_.domain;
+        if (lo.size() != D || hi.size() != D) fail(control_.domainWhere + ": expected " + std::to_string(D) + " components");
+        for (int d = 0; d < D; ++d) domain_.min[d] = lo[d], domain_.max[d] = hi[d];
+    } else if (attributes.count("domainMin") && attributes.count("domainMax")) {
+        for (int d = 0; d < D; ++d) domain_.min[d] = attributes["domainMin"][d], domain_.max[d] = attributes["domainMax"][d];
+    } else {
+        domain_.min = Vec<D>::Constant(HUGE_VAL);
+        domain_.max = Vec<D>::Constant(-HUGE_VAL);
+        for (const auto& set : sets_)
+            for (std::size_t i = 0; i < set.size(); ++i) {
+                domain_.min = domain_.min.cwiseMin(set.vec<D>("position", i));
+                domain_.max = domain_.max.cwiseMax(set.vec<D>("position", i));
+            }
+        const Vec<D> margin = 0.25 * (domain_.max - domain_.min);
+        domain_.min -= margin;
+        domain_.max += margin;
+    }
+    attributes["domainMin"] = std::vector<Real>(domain_.min.data(), domain_.min.data() + D);
+    attributes["domainMax"] = std::vector<Real>(domain_.max.data(), domain_.max.data() + D);
+
+    const Real support = kernelSupport(scheme_.kernel) * h_;
+    grid_ = CellGrid<D>::cover(domain_, support);
+    solidCells_.resize(solids_.size());
+    for (std::size_t k = 0; k < solids_.size(); ++k) {
+        ParticleSet& solid = sets_[solids_[k]];
+        const long outside = solidCells_[k].build(grid_, solid.data("position"), solid.size());
+        if (outside >= 0)
+            fail(solid.name() + " particle at " + format<D>(solid.data("position") + outside * D) +
+                 " lies outside the domain: enlarge domain in system/controlDict");
+        solid.reorder(solidCells_[k].order());
+    }
+
+    artificial_ = ArtificialViscosity{scheme_.alpha, scheme_.beta, eos_.c0, h_};
+    const Real g = gravity_.norm();
+    const Real B = eos_.rho0 * eos_.c0 * eos_.c0 / eos_.gamma;
+    withKernel(scheme_.kernel, [&](auto kernel) {
+        using K = decltype(kernel);
+        wallPressure_ = [this](const FluidArrays<D>& f, std::size_t k) {
+            ParticleSet& solid = sets_[solids_[k]];
+            extrapolateWallPressure<D, K>(grid_, fluidCells_.start(), f, solidCells_[k].cellOfParticle(),
+                                          SolidArrays<D>{solid.data("position"), solid.data("density"),
+                                                         solid.data("pressure"), solid.size(), Vec<D>::Zero()},
+                                          gravity_, h_, eos_);
+        };
+        withPressureGradient(scheme_.pressureGradient, [&](auto pg) {
+            constexpr PressureGradientForm PG = decltype(pg)::value;
+            withDiffusion(scheme_.diffusion, [&](auto dt) {
+                constexpr DensityDiffusionType DT = decltype(dt)::value;
+                DensityDiffusion<DT> diffusion{scheme_.delta * h_ * eos_.c0, eos_.rho0,
+                                               eos_.type == EquationOfState::Type::tait ? eos_.rho0 * g / B : 0,
+                                               eos_.type == EquationOfState::Type::tait ? 1 / eos_.gamma : 1};
+                if (eos_.type == EquationOfState::Type::linear) diffusion.rho0gOverB = g / (eos_.c0 * eos_.c0);
+                densityRate_ = [diffusion](const RatesInput<D>& in, Real* drho) {
+                    computeDensityRate<D, K, DT>(in, diffusion, drho);
+                };
+                acceleration_ = [](const RatesInput<D>& in, Real* a) { computeAcceleration<D, K, PG>(in, a); };
+            });
+        });
+    });
+
+    if (control_.nThreads > 0) omp_set_num_threads(control_.nThreads);
+    sortFluid();
+    if (!haveAcceleration) {
+        updatePressure();
+        evaluateAcceleration();
+    }
+    printHeader(start.name);
+}
+
+template <int D>
+void Simulation<D>::printHeader(const std::string& startName) const {
+    std::size_t total = 0;
+    for (const auto& s : sets_) total += s.size();
+    std::printf("sphSolve: %dD, %zu particles (", D, total);
+    for (std::size_t s = 0; s < sets_.size(); ++s)
+        std::printf("%s%s %zu", s ? ", " : "", sets_[s].name().c_str(), sets_[s].size());
+    std::printf("), %d threads\n", omp_get_max_threads());
+    std::printf("Scheme: %s kernel, h = %g m (%g dx), c0 = %g m/s, artificial viscosity alpha %g, "
+                "density diffusion %s delta %g\n",
+                scheme_.kernel.c_str(), h_, scheme_.hdx, eos_.c0, scheme_.viscosity ? scheme_.alpha : 0.0,
+                scheme_.diffusion == DensityDiffusionType::none ? "none"
+                : scheme_.diffusion == DensityDiffusionType::fourtakas ? "fourtakas" : "molteniColagrossi",
+                scheme_.delta);
+    std::printf("Starting from time %s (t = %.9g s) to endTime %g s, writing every %g s\n\n", startName.c_str(), time_,
+                control_.endTime, control_.writeInterval);
+    std::fflush(stdout);
+}
+
+template <int D>
+void Simulation<D>::sortFluid() {
+    ParticleSet& fluid = sets_[fluid_];
+    const long outside = fluidCells_.build(grid_, fluid.data("position"), fluid.size());
+    if (outside >= 0) {
+        std::ostringstream s;
+        s << "blow-up at t = " << time_ << " s (step " << step_ << "): fluid particle at "
+          << format<D>(fluid.data("position") + outside * D) << " left the domain [" << format<D>(domain_.min.data())
+          << ", " << format<D>(domain_.max.data()) << "] (domain in system/controlDict)";
+        fail(s.str());
+    }
+    fluid.reorder(fluidCells_.order());
+}
+
+template <int D>
+void Simulation<D>::updatePressure() {
+    ParticleSet& fluid = sets_[fluid_];
+    const Real* rho = fluid.data("density");
+    Real* p = fluid.data("pressure");
+    const std::size_t n = fluid.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) p[i] = eos_.pressure(rho[i]);
+}
+
+template <int D>
+RatesInput<D> Simulation<D>::ratesInput() {
+    ParticleSet& fluid = sets_[fluid_];
+    const FluidArrays<D> f{fluid.data("position"), fluid.data("velocity"), fluid.data("density"),
+                           fluid.data("pressure"), fluid.data("mass"), fluid.size()};
+    RatesInput<D> in{&grid_, &fluidCells_.start(), &fluidCells_.cellOfParticle(), f, {}, gravity_,
+                     gravity_.norm() > 0 ? Vec<D>(-gravity_.normalized()) : Vec<D>::Zero(), h_, scheme_.viscosity,
+                     artificial_};
+    for (std::size_t k = 0; k < solids_.size(); ++k) {
+        const ParticleSet& solid = sets_[solids_[k]];
+        in.solids.push_back({&solidCells_[k].start(), solid.data("position"), solid.data("velocity"),
+                             solid.data("density"), solid.data("pressure"), solid.data("mass"), scheme_.noSlip});
+    }
+    return in;
+}
+
+template <int D>
+void Simulation<D>::evaluateAcceleration() {
+    const RatesInput<D> in = ratesInput();
+    for (std::size_t k = 0; k < solids_.size(); ++k) wallPressure_(in.fluid, k);
+    acceleration_(in, sets_[fluid_].data("acceleration"));
+}
+
+template <int D>
+void Simulation<D>::step(Real dt) {
+    ParticleSet& fluid = sets_[fluid_];
+    const std::size_t n = fluid.size();
+    const Real half = 0.5 * dt;
+    {
+        Real *x = fluid.data("position"), *v = fluid.data("velocity");
+        const Real* a = fluid.data("acceleration");
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+            for (int d = 0; d < D; ++d) {
+                v[i * D + d] += half * a[i * D + d];
+                x[i * D + d] += dt * v[i * D + d];
+            }
+    }
+    sortFluid();
+    {
+        Real* drho = fluid.data("densityRate");
+        densityRate_(ratesInput(), drho);
+        Real* rho = fluid.data("density");
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) rho[i] += dt * drho[i];
+    }
+    updatePressure();
+    evaluateAcceleration();
+    {
+        Real* v = fluid.data("velocity");
+        const Real* a = fluid.data("acceleration");
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n * D; ++i) v[i] += half * a[i];
+    }
+    time_ += dt;
+    ++step_;
+    checkState();
+}
+
+template <int D>
+Real Simulation<D>::stableTimeStep() const {
+    const ParticleSet& fluid = sets_[fluid_];
+    const Real *v = fluid.data("velocity"), *a = fluid.data("acceleration");
+    Real v2 = 0, a2 = 0;
+    const std::size_t n = fluid.size();
+#pragma omp parallel for reduction(max : v2, a2) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        v2 = std::max(v2, Eigen::Map<const Vec<D>>(v + i * D).squaredNorm());
+        a2 = std::max(a2, Eigen::Map<const Vec<D>>(a + i * D).squaredNorm());
+    }
+    maxSpeed_ = std::sqrt(v2);
+    Real dt = control_.CFL * h_ / (eos_.c0 + std::sqrt(v2));
+    if (a2 > 0) dt = std::min(dt, scheme_.forceCoefficient * std::sqrt(h_ / std::sqrt(a2)));
+    if (control_.maxDeltaT) dt = std::min(dt, *control_.maxDeltaT);
+    return dt;
+}
+
+template <int D>
+void Simulation<D>::checkState() const {
+    const ParticleSet& fluid = sets_[fluid_];
+    const Real *x = fluid.data("position"), *v = fluid.data("velocity"), *rho = fluid.data("density");
+    const Real rhoMax = eos_.rho0 * control_.densityRatio, rhoMin = eos_.rho0 / control_.densityRatio;
+    const Real vMax = control_.speedLimit ? *control_.speedLimit : eos_.c0;
+    long bad = -1;
+    const std::size_t n = fluid.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        bool ok = rho[i] >= rhoMin && rho[i] <= rhoMax;  // false for NaN
+        Real v2 = 0;
+        for (int d = 0; d < D; ++d) {
+            ok = ok && std::isfinite(x[i * D + d]);
+            v2 += v[i * D + d] * v[i * D + d];
+        }
+        ok = ok && v2 <= vMax * vMax;  // false for NaN
+        if (!ok) {
+#pragma omp critical
+            bad = static_cast<long>(i);
+        }
+    }
+    if (bad < 0) return;
+    std::ostringstream s;
+    s << "blow-up at t = " << time_ << " s (step " << step_ << "): fluid particle at " << format<D>(x + bad * D)
+      << " has density " << rho[bad] << " kg/m^3 (limits [" << rhoMin << ", " << rhoMax
+      << "], limits.densityRatio in system/controlDict) and speed "
+      << Eigen::Map<const Vec<D>>(v + bad * D).norm() << " m/s (limit " << vMax
+      << ", limits.speed). Reduce CFL or dx, or check the set-up.";
+    fail(s.str());
+}
+
+template <int D>
+void Simulation<D>::write(const std::string& name) {
+    writeTimeFolder(case_, name, time_, sets_);
+}
+
+template <int D>
+int Simulation<D>::run() {
+    catchInterrupts();
+    const Real interval = control_.writeInterval, end = control_.endTime;
+    const std::size_t particles = sets_[fluid_].size();
+    if (time_ >= end * (1 - 1e-12)) {
+        std::printf("Time %g is at or past endTime %g: nothing to do\n", time_, end);
+        return 0;
+    }
+    const Real startTime = time_;
+    const auto wallStart = std::chrono::steady_clock::now();
+    auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(); };
+    const long firstStep = step_;
+    long nextWriteIndex = static_cast<long>(std::floor(time_ / interval * (1 + 1e-12) + 1e-9)) + 1;
+    while (true) {
+        const Real nextWrite = std::min(nextWriteIndex * interval, end);
+        Real dt = stableTimeStep();
+        bool writeNow = false;
+        if (time_ + dt >= nextWrite * (1 - 1e-12)) {
+            dt = nextWrite - time_;
+            writeNow = true;
+        } else if (time_ + 1.5 * dt > nextWrite) {
+            dt = 0.5 * (nextWrite - time_);
+        }
+        step(dt);
+        if (writeNow) time_ = nextWrite;
+        const bool done = time_ >= end * (1 - 1e-12);
+        if (writeNow) {
+            write(Case::timeName(time_, control_.timePrecision));
+            ++nextWriteIndex;
+        }
+        if (step_ % control_.logInterval == 0 || writeNow || done) {
+            const double elapsed = seconds();
+            const double rate = static_cast<double>(particles) * (step_ - firstStep) / std::max(elapsed, 1e-9);
+            const double eta = elapsed * (end - time_) / std::max(time_ - startTime, 1e-30);
+            std::printf("Time = %-10.6g dt = %.3e  step %-8ld |v|max %-9.3g %.3g particle-steps/s  elapsed %.1f s  ETA %.0f s%s\n",
+                        time_, dt, step_, maxSpeed_, rate, elapsed, eta, writeNow ? "  (written)" : "");
+            std::fflush(stdout);
+        }
+        if (done) break;
+        if (const int signal = interruptSignal()) {
+            const std::string name = Case::timeName(time_, std::max(control_.timePrecision, 12));
+            write(name);
+            std::printf("\nInterrupted (signal %d) at t = %.12g s: state written to %s; restart with startFrom latestTime\n",
+                        signal, time_, name.c_str());
+            return 128 + signal;
+        }
+    }
+    std::printf("\nEnd: %ld steps, %.1f s wall time, %.3g particle-steps/s\n", step_ - firstStep, seconds(),
+                static_cast<double>(particles) * (step_ - firstStep) / std::max(seconds(), 1e-9));
+    return 0;
+}
+
+int runSolver(const Case& c) {
+    // the dimension is that of the particle files of the start time
+    const auto times = c.times();
+    if (times.empty()) fail(c.root().string() + ": no time folder to start from: run sphGenerate first");
+    const auto sets = readTimeFolder(c, times.front().name);
+    switch (sets.front().dimension()) {
+        case 1: return Simulation<1>(c).run();
+        case 2: return Simulation<2>(c).run();
+        default: return Simulation<3>(c).run();
+    }
+}
+
+template class Simulation<1>;
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace sph

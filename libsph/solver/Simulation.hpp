@@ -1,0 +1,81 @@
+#pragma once
+// Description
+//     A weakly compressible SPH run of a case: reads the start time folder, then steps the
+//     fluid with the scheme of system/sphSchemes until endTime, writing time folders every
+//     writeInterval. One step is Stormer-Verlet (kick-drift-kick) with the density treated
+//     like the position, so that the acoustic (density-velocity) coupling is symplectic:
+//       kick     v += dt/2 a                                           (fluid)
+//       drift    x += dt v
+//       sort     linked cells by counting sort; the fluid is permuted into cell order
+//       density  drho/dt from the kicked velocity (pass 1);  rho += dt drho/dt;  p = p(rho)
+//       walls    pressure of wall and body particles extrapolated from the fluid (Adami)
+//       force    a from the new pressure (pass 2)
+//       kick     v += dt/2 a
+//       checks   finite state, density and speed within limits, particles in the domain
+//       dt       min of the acoustic and force conditions, clipped to write times
+//     Evaluating drho/dt and a in one fused pass from the same state would make the acoustic
+//     coupling an explicit Euler step, which grows without bound (a still tank blows up
+//     within 0.3 s): the two passes are the price of stability.
+//     The fluid's acceleration is part of the written state, so a run restarted from a
+//     written time continues exactly as the uninterrupted run.
+
+#include "case/Case.hpp"
+#include "neighbours/CellList.hpp"
+#include "particles/ParticleSet.hpp"
+#include "physics/EquationOfState.hpp"
+#include "solver/FluidRates.hpp"
+#include "solver/SolverSettings.hpp"
+
+#include <functional>
+
+namespace sph {
+
+template <int D>
+class Simulation {
+public:
+    explicit Simulation(const Case& c);
+
+    //- Run to endTime; returns the exit status (0, or 128 + signal when interrupted)
+    int run();
+
+    //- Advance one step of size dt (public for tests)
+    void step(Real dt);
+    Real stableTimeStep() const;
+    Real time() const { return time_; }
+    const ParticleSet& fluid() const { return sets_[fluid_]; }
+    const std::vector<ParticleSet>& sets() const { return sets_; }
+
+private:
+    void sortFluid();
+    RatesInput<D> ratesInput();
+    void evaluateAcceleration();
+    void updatePressure();
+    void checkState() const;
+    void write(const std::string& name);
+    void printHeader(const std::string& startName) const;
+
+    Case case_;
+    RunControl control_;
+    SchemeSettings scheme_;
+    EquationOfState eos_;
+    Vec<D> gravity_;
+    std::vector<ParticleSet> sets_;
+    std::size_t fluid_ = 0;
+    std::vector<std::size_t> solids_;
+    Real dx_ = 0, h_ = 0;
+    BoundBox<D> domain_;
+    CellGrid<D> grid_;
+    CellList<D> fluidCells_;
+    std::vector<CellList<D>> solidCells_;
+    std::function<void(const RatesInput<D>&, Real*)> densityRate_, acceleration_;
+    std::function<void(const FluidArrays<D>&, std::size_t solid)> wallPressure_;
+    ArtificialViscosity artificial_;
+    Real time_ = 0;
+    mutable Real maxSpeed_ = 0;
+    long step_ = 0;
+};
+
+//- Run the solver on a case (dimension from its particle files); returns the exit status
+int runSolver(const Case& c);
+
+}  // namespace sph

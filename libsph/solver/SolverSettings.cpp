@@ -1,0 +1,54 @@
+#include "solver/SolverSettings.hpp"
+
+#include "dictionary/Dictionary.hpp"
+
+namespace sph {
+
+SchemeSettings SchemeSettings::read(const Case& c) {
+    const Dictionary d = Dictionary::read(c.system("sphSchemes"), "sphSchemes");
+    SchemeSettings s;
+    s.kernel = d.word("kernel");
+    s.hdx = d.scalar("hdx");
+    s.pressureGradient = d.word("pressureGradient") == "squared" ? PressureGradientForm::squared
+                                                                  : PressureGradientForm::symmetric;
+    const Dictionary viscosity = d.subDict("viscosity");
+    s.viscosity = viscosity.word("type") != "none";
+    if (s.viscosity) {
+        s.alpha = viscosity.scalar("alpha");
+        s.beta = viscosity.scalar("beta");
+    }
+    const Dictionary diffusion = d.subDict("densityDiffusion");
+    const std::string type = diffusion.word("type");
+    s.diffusion = type == "none"                ? DensityDiffusionType::none
+                  : type == "molteniColagrossi" ? DensityDiffusionType::molteniColagrossi
+                                                : DensityDiffusionType::fourtakas;
+    if (s.diffusion != DensityDiffusionType::none) s.delta = diffusion.scalar("delta");
+    s.noSlip = d.subDict("wallBoundary").word("slip") == "noSlip";
+    s.forceCoefficient = d.subDict("timeStep").scalar("forceCoefficient");
+    s.viscousCoefficient = d.subDict("timeStep").scalar("viscousCoefficient");
+    return s;
+}
+
+RunControl RunControl::read(const Case& c) {
+    const Dictionary d = Dictionary::read(c.system("controlDict"), "controlDict");
+    RunControl r;
+    r.startFromLatest = d.word("startFrom") == "latestTime";
+    r.startTime = d.scalar("startTime");
+    r.endTime = d.scalar("endTime");
+    r.writeInterval = d.scalar("writeInterval");
+    r.timePrecision = static_cast<int>(d.integer("timePrecision"));
+    r.CFL = d.scalar("CFL");
+    if (d.has("maxDeltaT")) r.maxDeltaT = d.scalar("maxDeltaT");
+    r.nThreads = static_cast<int>(d.integer("nThreads"));
+    r.logInterval = d.integer("logInterval");
+    if (d.has("domain")) {
+        const Dictionary box = d.subDict("domain");
+        r.domain = std::make_pair(box.scalarList("min"), box.scalarList("max"));
+        r.domainWhere = box.where();
+    }
+    r.densityRatio = d.subDict("limits").scalar("densityRatio");
+    if (d.subDict("limits").has("speed")) r.speedLimit = d.subDict("limits").scalar("speed");
+    return r;
+}
+
+}  // namespace sph

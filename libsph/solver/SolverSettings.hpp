@@ -1,0 +1,47 @@
+#pragma once
+// Description
+//     The solver's settings, read once from system/sphSchemes (the method) and
+//     system/controlDict (run control). Keys and defaults: etc/caseDicts/*.yaml.
+
+#include "case/Case.hpp"
+#include "core/Types.hpp"
+#include "physics/DensityDiffusion.hpp"
+#include "physics/PressureGradient.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+struct SchemeSettings {
+    std::string kernel;
+    Real hdx = 1.3;
+    PressureGradientForm pressureGradient = PressureGradientForm::symmetric;
+    bool viscosity = true;
+    Real alpha = 0.02, beta = 0;
+    DensityDiffusionType diffusion = DensityDiffusionType::fourtakas;
+    Real delta = 0.1;
+    bool noSlip = true;
+    Real forceCoefficient = 0.25, viscousCoefficient = 0.125;
+
+    static SchemeSettings read(const Case& c);
+};
+
+struct RunControl {
+    bool startFromLatest = true;
+    Real startTime = 0, endTime = 1, writeInterval = 0.1;
+    int timePrecision = 6;
+    Real CFL = 0.25;
+    std::optional<Real> maxDeltaT;
+    int nThreads = 0;
+    long logInterval = 200;
+    std::optional<std::pair<std::vector<Real>, std::vector<Real>>> domain;
+    std::string domainWhere;
+    Real densityRatio = 1.5;
+    std::optional<Real> speedLimit;
+
+    static RunControl read(const Case& c);
+};
+
+}  // namespace sph
