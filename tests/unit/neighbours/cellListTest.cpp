@@ -1,0 +1,65 @@
+// The linked-cell search finds exactly the pairs within the support that a brute-force
+// search finds, for random particles, in 2D and 3D.
+
+#include "neighbours/CellList.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+using namespace sph;
+
+namespace {
+
+template <int D>
+void compareWithBruteForce() {
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<Real> u(0, 1);
+    const std::size_t n = 600;
+    const Real radius = 0.11;
+    std::vector<Real> x(n * D);
+    for (auto& v : x) v = u(rng);
+    BoundBox<D> box{Vec<D>::Zero(), Vec<D>::Ones()};
+    const auto grid = CellGrid<D>::cover(box, radius);
+    CellList<D> cells;
+    ASSERT_EQ(cells.build(grid, x.data(), n), -1);
+    std::vector<Real> sorted(n * D);
+    for (std::size_t k = 0; k < n; ++k)
+        for (int d = 0; d < D; ++d) sorted[k * D + d] = x[cells.order()[k] * D + d];
+    std::set<std::pair<Label, Label>> found, expected;
+    for (std::size_t i = 0; i < n; ++i)
+        forNeighbourRanges<D>(grid, cells.start(), cells.cellOfParticle()[i], [&](Label b, Label e) {
+            for (Label j = b; j < e; ++j) {
+                Real r2 = 0;
+                for (int d = 0; d < D; ++d) r2 += std::pow(sorted[i * D + d] - sorted[j * D + d], 2);
+                if (r2 < radius * radius && j != static_cast<Label>(i))
+                    found.insert({cells.order()[i], cells.order()[j]});
+            }
+        });
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j) {
+            Real r2 = 0;
+            for (int d = 0; d < D; ++d) r2 += std::pow(x[i * D + d] - x[j * D + d], 2);
+            if (r2 < radius * radius && i != j) expected.insert({static_cast<Label>(i), static_cast<Label>(j)});
+        }
+    EXPECT_EQ(found, expected);
+    EXPECT_GT(expected.size(), n);
+    // the order is a counting sort: cells ascending, stable within a cell
+    for (std::size_t k = 1; k < n; ++k) {
+        EXPECT_LE(cells.cellOfParticle()[k - 1], cells.cellOfParticle()[k]);
+        if (cells.cellOfParticle()[k - 1] == cells.cellOfParticle()[k]) EXPECT_LT(cells.order()[k - 1], cells.order()[k]);
+    }
+}
+
+}  // namespace
+
+TEST(cellList, findsTheSamePairsAsBruteForce2D) { compareWithBruteForce<2>(); }
+TEST(cellList, findsTheSamePairsAsBruteForce3D) { compareWithBruteForce<3>(); }
+
+TEST(cellList, reportsAParticleOutsideTheGrid) {
+    const auto grid = CellGrid<2>::cover({Vec<2>::Zero(), Vec<2>::Ones()}, 0.1);
+    std::vector<Real> x{0.5, 0.5, 1.5, 0.5};
+    CellList<2> cells;
+    EXPECT_EQ(cells.build(grid, x.data(), 2), 1);
+}

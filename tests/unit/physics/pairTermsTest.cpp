@@ -1,0 +1,136 @@
+// Each pair term against an analytic field on a regular lattice (interior particles):
+// pressure gradient of a linear pressure, continuity of a linear velocity, density
+// diffusion of a quadratic density and of a hydrostatic one, artificial viscosity.
+
+#include "LatticeFluid.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace sph;
+using sph::test::LatticeFluid;
+
+namespace {
+
+// sum_j V_j (x_j - x_i)_x dW_ij/dx_i over the lattice: the discrete first moment that an exact
+// gradient would have as 1 (a regular lattice gives it direction-independent)
+template <class K>
+Real latticeGradientMoment(Real hdx) {
+    const Real dx = 1, h = hdx;
+    Real m = 0;
+    const int R = static_cast<int>(std::ceil(K::support * hdx)) + 1;
+    for (int i = -R; i <= R; ++i)
+        for (int j = -R; j <= R; ++j) {
+            const Real r = std::hypot(i * dx, j * dx);
+            if (r == 0 || r >= K::support * h) continue;
+            m += (K::template dWdr<2>(r, h) * (-i * dx) / r) * (i * dx) * dx * dx;
+        }
+    return m;
+}
+
+// The pressure-gradient pass on p = p0 + G.x reproduces -M G / rho0 to round-off, where M is
+// the lattice moment; M itself is within `consistency` of 1 for the kernel at this h.
+template <class K>
+void checkPressureGradient(Real hdx, Real consistency) {
+    LatticeFluid L(40, 0.01, hdx, K::support);
+    const Vec<2> G(3000, -5000);  // Pa/m
+    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.field("pressure").values[i] = 1e4 + G.dot(L.x(i));
+    const Real M = latticeGradientMoment<K>(hdx);
+    EXPECT_NEAR(M, 1.0, consistency) << K::name << " at h = " << hdx << " dx";
+    for (auto form : {PressureGradientForm::symmetric, PressureGradientForm::squared}) {
+        std::vector<Real> a(L.set.size() * 2);
+        if (form == PressureGradientForm::symmetric)
+            computeAcceleration<2, K, PressureGradientForm::symmetric>(L.input(), a.data());
+        else
+            computeAcceleration<2, K, PressureGradientForm::squared>(L.input(), a.data());
+        int checked = 0;
+        for (std::size_t i = 0; i < L.set.size(); ++i) {
+            if (!L.interior(i, K::support)) continue;
+            const Vec<2> expected = -M * G / L.rho0;
+            EXPECT_NEAR((Eigen::Map<Vec<2>>(a.data() + 2 * i) - expected).norm() / expected.norm(), 0, 1e-9) << K::name;
+            ++checked;
+        }
+        EXPECT_GT(checked, 100);
+    }
+}
+
+}  // namespace
+
+TEST(pressureGradient, linearPressureGivesMinusGradientOverRho) {
+    // lattice moments measured: cubic 1.3 dx 0.9895, Wendland C2 1.3 dx 0.9739, quintic 1.0 dx see below
+    checkPressureGradient<CubicSpline>(1.3, 0.011);
+    checkPressureGradient<WendlandC2>(1.3, 0.027);
+    checkPressureGradient<QuinticSpline>(1.0, 0.03);
+    checkPressureGradient<WendlandC2>(2.0, 0.002);
+}
+
+TEST(continuityDensity, linearVelocityGivesMinusRhoDivergence) {
+    LatticeFluid L(40, 0.01, 1.3, CubicSpline::support);
+    Eigen::Matrix2d A;
+    A << 2.0, 0.5, -1.0, 0.7;  // divergence 2.7 1/s
+    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.vec<2>("velocity", i) = A * L.x(i);
+    std::vector<Real> drho(L.set.size());
+    computeDensityRate<2, CubicSpline, DensityDiffusionType::none>(L.input(), {}, drho.data());
+    const Real M = latticeGradientMoment<CubicSpline>(1.3);
+    for (std::size_t i = 0; i < L.set.size(); ++i)
+        if (L.interior(i, 2)) EXPECT_NEAR(drho[i], -L.rho0 * 2.7 * M, 2.7 * L.rho0 * 1e-10);
+}
+
+TEST(densityDiffusion, quadraticDensityDiffusesAtItsLaplacian) {
+    LatticeFluid L(40, 0.01, 1.3, CubicSpline::support);
+    const Real c = 0.5;  // rho = rho0 + c y^2: Laplacian 2c (and volumes equal to 1e-6)
+    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.field("density").values[i] = L.rho0 + c * L.x(i).y() * L.x(i).y();
+    // the lattice's Laplacian moment: sum_j V_j dy^2 (-dW/dr) / r, 1 for an exact Laplacian
+    Real moment = 0;
+    for (int i = -4; i <= 4; ++i)
+        for (int j = -4; j <= 4; ++j) {
+            const Real r = std::hypot(i, j) * L.dx;
+            if (r > 0) moment += L.dx * L.dx * (j * L.dx) * (j * L.dx) * -CubicSpline::dWdr<2>(r, L.h) / r;
+        }
+    EXPECT_NEAR(moment, 1.0, 0.02);
+    const Real delta = 0.1, c0 = 20;
+    DensityDiffusion<DensityDiffusionType::molteniColagrossi> mc{delta * L.h * c0};
+    std::vector<Real> drho(L.set.size());
+    computeDensityRate<2, CubicSpline, DensityDiffusionType::molteniColagrossi>(L.input(), mc, drho.data());
+    const Real expected = delta * L.h * c0 * 2 * c * moment;
+    for (std::size_t i = 0; i < L.set.size(); ++i)
+        if (L.interior(i, 2)) EXPECT_NEAR(drho[i], expected, 1e-3 * expected);  // V_j = m / rho_j varies by 1e-4
+}
+
+TEST(densityDiffusion, fourtakasLeavesHydrostaticDensityAlone) {
+    LatticeFluid L(40, 0.01, 1.3, CubicSpline::support);
+    const Real g = 9.81, c0 = 20, gamma = 7, H = 0.5, B = L.rho0 * c0 * c0 / gamma;
+    for (std::size_t i = 0; i < L.set.size(); ++i)
+        L.set.field("density").values[i] = L.rho0 * std::pow(1 + L.rho0 * g * (H - L.x(i).y()) / B, 1 / gamma);
+    const Real coefficient = 0.1 * L.h * c0;
+    DensityDiffusion<DensityDiffusionType::fourtakas> f{coefficient, L.rho0, L.rho0 * g / B, 1 / gamma};
+    DensityDiffusion<DensityDiffusionType::molteniColagrossi> mc{coefficient};
+    std::vector<Real> rateF(L.set.size()), rateMC(L.set.size());
+    computeDensityRate<2, CubicSpline, DensityDiffusionType::fourtakas>(L.input(Vec<2>(0, -g)), f, rateF.data());
+    computeDensityRate<2, CubicSpline, DensityDiffusionType::molteniColagrossi>(L.input(Vec<2>(0, -g)), mc, rateMC.data());
+    Real largestF = 0, largestMC = 0;
+    for (std::size_t i = 0; i < L.set.size(); ++i)
+        if (L.interior(i, 2)) largestF = std::max(largestF, std::fabs(rateF[i])), largestMC = std::max(largestMC, std::fabs(rateMC[i]));
+    // Molteni-Colagrossi diffuses the Tait curvature of the hydrostatic density (about
+    // rho'' = -3.6 kg/m^5 here); Fourtakas removes the hydrostatic part as linearised about
+    // the free surface, leaving 8-12% of it at these depths (measured: 0.0065-0.0135 against
+    // 0.11). A wrong sign of its correction would double the diffusion instead.
+    EXPECT_GT(largestMC, 0.1);
+    EXPECT_LT(largestF, 0.15 * largestMC);
+}
+
+TEST(artificialViscosity, actsOnApproachingPairsOnly) {
+    const ArtificialViscosity av{0.1, 0.2, 30, 0.013};
+    const Vec<2> r(0.01, 0), approaching(-1, 0), receding(1, 0);
+    EXPECT_EQ(av.pi<2>(receding, r, r.squaredNorm(), 1000, 1000), 0.0);
+    const Real mu = 0.013 * -0.01 / (1e-4 + 0.01 * 0.013 * 0.013);
+    EXPECT_NEAR(av.pi<2>(approaching, r, r.squaredNorm(), 1000, 1000), (-0.1 * 30 * mu + 0.2 * mu * mu) / 1000, 1e-15);
+    // uniform translation leaves no viscous force
+    LatticeFluid L(20, 0.01, 1.3, 2);
+    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.vec<2>("velocity", i) = Vec<2>(3, -1);
+    RatesInput<2> in = L.input();
+    in.viscosity = true;
+    in.artificial = av;
+    std::vector<Real> a(L.set.size() * 2);
+    computeAcceleration<2, CubicSpline, PressureGradientForm::symmetric>(in, a.data());
+    for (Real v : a) EXPECT_EQ(v, 0.0);
+}
