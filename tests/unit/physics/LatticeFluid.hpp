@@ -25,7 +25,7 @@ struct LatticeFluid {
                 set.field("mass").values[k] = rho0 * dx * dx;
                 set.field("density").values[k] = rho0;
             }
-        grid = CellGrid<2>::cover({Vec<2>(-dx, -dx), Vec<2>((n + 1) * dx, (n + 1) * dx)}, support * h);
+        grid = CellGrid<2>::cover({Vec<2>(-5 * dx, -5 * dx), Vec<2>((n + 5) * dx, (n + 5) * dx)}, support * h);
         cells.build(grid, set.data("position"), set.size());
         set.reorder(cells.order());
     }

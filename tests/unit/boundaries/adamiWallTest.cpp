@@ -1,0 +1,56 @@
+// Adami et al. 2012 wall pressure: below a fluid with p = rho0 g (H - y) the extrapolated wall
+// pressure continues the hydrostatic line exactly (rho constant), including a wall
+// acceleration; a wall particle out of reach of the fluid takes the background pressure.
+
+#include "../physics/LatticeFluid.hpp"
+#include "boundaries/AdamiWall.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace sph;
+
+TEST(adamiWall, extrapolatesTheHydrostaticPressure) {
+    test::LatticeFluid L(40, 0.01, 1.3, CubicSpline::support);
+    const Real g = 9.81, H = 0.4;
+    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.field("pressure").values[i] = L.rho0 * g * (H - L.x(i).y());
+    // three wall layers below the fluid, and one particle far below
+    std::vector<Real> x, rho, p;
+    for (int layer = 0; layer < 3; ++layer)
+        for (int j = 0; j < 40; ++j) x.insert(x.end(), {(j + 0.5) * L.dx, -(layer + 0.5) * L.dx});
+    const std::size_t n = x.size() / 2;
+    rho.assign(n, 0);
+    p.assign(n, 0);
+    CellList<2> wallCells;
+    ASSERT_EQ(wallCells.build(L.grid, x.data(), n), -1);
+    std::vector<Real> sorted(x.size());
+    for (std::size_t k = 0; k < n; ++k)
+        for (int d = 0; d < 2; ++d) sorted[2 * k + d] = x[2 * wallCells.order()[k] + d];
+    EquationOfState eos;
+    eos.rho0 = L.rho0;
+    eos.c0 = 20;
+    const FluidArrays<2> fluid = L.input().fluid;
+    auto extrapolate = [&](Real wallAcceleration) {
+        SolidArrays<2> wall{sorted.data(), rho.data(), p.data(), n, Vec<2>(0, wallAcceleration)};
+        extrapolateWallPressure<2, CubicSpline>(L.grid, L.cells.start(), fluid, wallCells.cellOfParticle(), wall,
+                                                Vec<2>(0, -g), L.h, eos);
+        return p;
+    };
+    const std::vector<Real> still = extrapolate(0), up3 = extrapolate(3), up6 = extrapolate(6);
+    int checked = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const Real y = sorted[2 * k + 1];
+        if (sorted[2 * k] < 0.05 || sorted[2 * k] > 0.35) continue;  // away from the ends of the wall
+        if (y < -0.02) {  // the third layer, 0.03 m from the nearest fluid: beyond the 0.026 m support
+            EXPECT_EQ(still[k], eos.backgroundPressure);
+            continue;
+        }
+        EXPECT_NEAR(still[k], L.rho0 * g * (H - y), 1e-9 * L.rho0 * g * H) << "y = " << y;
+        // an upward wall acceleration a adds rho0 a (mean fluid height - y_w) > 0, linear in a
+        EXPECT_GT(up3[k] - still[k], L.rho0 * 3 * 0.5 * L.dx);
+        EXPECT_NEAR(up6[k] - still[k], 2 * (up3[k] - still[k]), 1e-9 * L.rho0 * g * H);
+        ++checked;
+    }
+    EXPECT_EQ(checked, 2 * 30);
+    extrapolate(0);
+    for (std::size_t k = 0; k < n; ++k) EXPECT_NEAR(eos.pressure(rho[k]), p[k], 1e-6 * L.rho0 * g * H);
+}
