@@ -26,3 +26,10 @@ foreach(tutorial ${SPH_TUTORIALS})
              COMMAND sh -c "d=$(mktemp -d) && cp -r '${tutorial}/system' '${tutorial}/constant' \"$d\" && SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphGenerate' -case \"$d\"; s=$?; rm -rf \"$d\"; exit $s")
   endif()
 endforeach()
+
+# sphSolve on coarse versions of the tutorials (tests/regression/solverRegression.py)
+foreach(case hydrostatic damBreak restart interrupt blowUp)
+  add_test(NAME solver_${case}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/solverRegression.py
+                   ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${case})
+endforeach()

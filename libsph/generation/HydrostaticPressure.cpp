@@ -63,9 +63,12 @@ void setInitialPressure(const GenerationSpec<D>& spec, const std::vector<int>& r
     const EquationOfState& eos = spec.eos;
     const Real pb = eos.backgroundPressure;
     const Real g = spec.gravity.norm();
+    const Real cellVolume = std::pow(spec.dx(), D);
     auto setState = [&](ParticleSet& set, std::size_t i, Real p) {
         set.field("pressure").values[i] = p;
         set.field("density").values[i] = eos.density(p);
+        // the particle's volume m / rho stays the lattice cell dx^D
+        set.field("mass").values[i] = eos.density(p) * cellVolume;
     };
     if (g == 0) {
         for (auto& set : sets)

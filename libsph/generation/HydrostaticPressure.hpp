@@ -1,12 +1,12 @@
 #pragma once
 // Description
-//     Initial pressure and density of generated particles. Gravity off: p = backgroundPressure,
+//     Initial pressure, density and mass of generated particles. Gravity off: p = backgroundPressure,
 //     rho = rho0. Gravity on (g = |gravity|, height z = -gravity.x / g):
 //       fluid:        p = pb + rho0 g (z_s - z), z_s the region's free surface level
 //                     (freeSurface, or the top of the region's particles + dx/2);
 //       walls/bodies: the nearest fluid particle f within (layers + 1) dx, continued
 //                     hydrostatically, p = p_f + rho0 g (z_f - z), at least pb; pb if none.
-//     Density is the equation of state's inverse of p.
+//     Density is the equation of state's inverse of p, and mass rho dx^D (volume dx^D).
 
 #include "generation/GenerationSpec.hpp"
 #include "particles/ParticleSet.hpp"

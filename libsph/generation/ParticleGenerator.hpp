@@ -6,7 +6,11 @@
 //                (none above an open top);
 //       <body> - for each rigid body, lattice points inside its shape within `layers` dx of
 //                its surface, with the body's referencePoint as a set attribute.
-//     Every particle has mass rho0 dx^D; every set carries dx as its particleSpacing attribute. Walls and bodies carry the unit normal of the solid
+//     Every particle has the volume of its lattice cell, m / rho = dx^D: mass rho0 dx^D
+//     without gravity, rho dx^D with the hydrostatic density rho (so that the volumes the SPH
+//     sums use match the particle spacing; with rho0 dx^D a still column is out of balance by
+//     the compression, about 1% at the bottom of a 0.9 m tank at c0 = 10 sqrt(gH), and
+//     settles with sloshing). Every set carries dx as its particleSpacing attribute. Walls and bodies carry the unit normal of the solid
 //     surface pointing into the fluid. With gravity on, fluid pressure is hydrostatic below
 //     each region's free surface, walls and bodies take the pressure of the nearest fluid
 //     particle continued hydrostatically, and density follows from the equation of state.

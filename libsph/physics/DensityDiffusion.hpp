@@ -4,9 +4,14 @@
 //       d rho_i / dt += delta h c0 sum_j psi_ij . grad_i W_ij V_j,   V_j = m_j / rho_j
 //     molteniColagrossi (Molteni & Colagrossi 2009): psi_ij = 2 (rho_j - rho_i) r_ji / |r_ij|^2
 //     fourtakas (Fourtakas et al. 2019): the same with the hydrostatic part of the density
-//       difference removed, rho_j - rho_i - rho^H_ji, rho^H_ji = rho0 ((1 + rho0 g z_ij / B)^(1/gamma) - 1),
-//       z_ij = z_i - z_j the height difference, B = rho0 c0^2 / gamma; without it a column at
-//       rest is diffused away from hydrostatic equilibrium.
+//       difference removed, rho_j - rho_i - rho^H_ji, so that a fluid at rest under gravity
+//       is not diffused away from hydrostatic equilibrium. Fourtakas et al. write rho^H_ji
+//       about the free surface, rho0 ((1 + rho0 g z_ij / B)^(1/gamma) - 1); here it is the
+//       same hydrostatic difference taken about particle i's own state,
+//         rho^H_ji = rho(p_i + rho_i g z_ij) - rho_i   (z_ij = z_i - z_j, height difference),
+//       expanded to second order in z_ij. Both agree at the free surface; at depth the
+//       surface form leaves a spurious density source (a still column's pressure creeps up
+//       by about 0.5% per second at H / dx = 18), the local form 7x less (see the tests).
 //     (sphSchemes: densityDiffusion {type: none | molteniColagrossi | fourtakas, delta})
 
 #include "core/Types.hpp"
@@ -19,18 +24,37 @@ enum class DensityDiffusionType { none, molteniColagrossi, fourtakas };
 
 template <DensityDiffusionType type>
 struct DensityDiffusion {
-    Real coefficient = 0;   // delta h c0
-    Real rho0 = 1000, rho0gOverB = 0, inverseGamma = 1.0 / 7.0;
+    Real coefficient = 0;       // delta h c0
+    Real g = 0;                 // |gravity|
+    Real rho0 = 1000, B = 1, inverseGamma = 1.0 / 7.0, backgroundPressure = 0;
+    bool linearEquationOfState = false;  // then B is c0^2
+
+    //- Hydrostatic density difference rho^H_ji = c1 z + c2 z^2 about particle i's density
+    struct Local {
+        Real c1 = 0, c2 = 0;
+    };
+    Local local(Real rhoI) const {
+        if constexpr (type != DensityDiffusionType::fourtakas) {
+            return {};
+        } else {
+            if (linearEquationOfState) return {rhoI * g / B, 0};
+            // rho(p) = rho0 X^(1/gamma), X = (p - pb)/B + 1 = (rho/rho0)^gamma; u = rho_i g z / (B X_i)
+            const Real X = std::pow(rhoI / rho0, 1 / inverseGamma);
+            const Real k = rhoI * g / (B * X);
+            return {rhoI * inverseGamma * k, rhoI * inverseGamma * (inverseGamma - 1) * 0.5 * k * k};
+        }
+    }
 
     //- Contribution of neighbour j; rIJ = x_i - x_j, zIJ = height difference z_i - z_j
     template <int D>
-    Real rate(Real rhoI, Real rhoJ, Real mJ, const Vec<D>& rIJ, Real r2, Real zIJ, const Vec<D>& gradW) const {
+    Real rate(Real rhoI, Real rhoJ, Real mJ, const Vec<D>& rIJ, Real r2, Real zIJ, const Vec<D>& gradW,
+              const Local& hydrostatic) const {
         if constexpr (type == DensityDiffusionType::none) {
             return 0;
         } else {
             Real difference = rhoJ - rhoI;
             if constexpr (type == DensityDiffusionType::fourtakas)
-                difference -= rho0 * (std::pow(1 + rho0gOverB * zIJ, inverseGamma) - 1);
+                difference -= (hydrostatic.c1 + hydrostatic.c2 * zIJ) * zIJ;
             // psi_ij . grad W with r_ji = -r_ij
             return coefficient * 2 * difference * (-rIJ.dot(gradW)) / r2 * mJ / rhoJ;
         }

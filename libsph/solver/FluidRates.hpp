@@ -78,13 +78,14 @@ void computeDensityRate(const RatesInput<D>& in, const DensityDiffusion<DT>& dif
     for (std::size_t i = 0; i < f.n; ++i) {
         const Eigen::Map<const Vec<D>> vi(f.v + i * D);
         const Real rhoI = f.rho[i];
+        const auto hydrostatic = diffusion.local(rhoI);
         Real drho = 0;
         forEachNeighbour<D, Kernel>(
             in, i,
             [&](Label j, const Vec<D>& rIJ, Real r2, const Vec<D>& gradW) {
                 const Vec<D> vIJ = vi - Eigen::Map<const Vec<D>>(f.v + j * D);
                 drho += ContinuityDensity::rate<D>(rhoI, f.m[j], f.rho[j], vIJ, gradW) +
-                        diffusion.template rate<D>(rhoI, f.rho[j], f.m[j], rIJ, r2, in.up.dot(rIJ), gradW);
+                        diffusion.template rate<D>(rhoI, f.rho[j], f.m[j], rIJ, r2, in.up.dot(rIJ), gradW, hydrostatic);
             },
             [&](const SolidNeighbours<D>& w, Label j, const Vec<D>&, Real, const Vec<D>& gradW) {
                 const Vec<D> vIJ = vi - Eigen::Map<const Vec<D>>(w.v + j * D);

@@ -145,10 +145,13 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
             constexpr PressureGradientForm PG = decltype(pg)::value;
             withDiffusion(scheme_.diffusion, [&](auto dt) {
                 constexpr DensityDiffusionType DT = decltype(dt)::value;
-                DensityDiffusion<DT> diffusion{scheme_.delta * h_ * eos_.c0, eos_.rho0,
-                                               eos_.type == EquationOfState::Type::tait ? eos_.rho0 * g / B : 0,
-                                               eos_.type == EquationOfState::Type::tait ? 1 / eos_.gamma : 1};
-                if (eos_.type == EquationOfState::Type::linear) diffusion.rho0gOverB = g / (eos_.c0 * eos_.c0);
+                DensityDiffusion<DT> diffusion;
+                diffusion.coefficient = scheme_.delta * h_ * eos_.c0;
+                diffusion.g = g;
+                diffusion.rho0 = eos_.rho0;
+                diffusion.linearEquationOfState = eos_.type == EquationOfState::Type::linear;
+                diffusion.B = diffusion.linearEquationOfState ? eos_.c0 * eos_.c0 : B;
+                diffusion.inverseGamma = 1 / eos_.gamma;
                 densityRate_ = [diffusion](const RatesInput<D>& in, Real* drho) {
                     computeDensityRate<D, K, DT>(in, diffusion, drho);
                 };

@@ -3,7 +3,7 @@
 
 ParaView opens <set>.pvd with its PVD reader, which VTK's Python package does not include:
 here the .pvd is parsed as the XML collection it is, and every .vtp it lists is read with
-vtkXMLPolyDataReader. Checks: every set's arrays, units and TimeValue, particle counts, the
+vtkXMLPolyDataReader. Checks: every set's arrays, particle volume m / rho = dx^2, units and TimeValue, particle counts, the
 hydrostatic pressure, the normals of walls and bodies (a 10 x 10 block keeps 3 layers: 100 - 4 x 4 particles), and a body's referencePoint.
 Usage: readWithVtk.py <bin dir> <source dir>
 """
@@ -73,8 +73,8 @@ try:
                   a is not None and a.GetDataTypeAsString() == "double" and a.GetNumberOfTuples() == n
                   and a.GetNumberOfComponents() == (1 if array in ("density", "pressure", "mass") else 3))
         check(f"{name}: points are Float64", data.GetPoints().GetDataType() == 11)
-        mass = vtk_to_numpy(pd.GetArray("mass"))
-        check(f"{name}: mass = rho0 dx^2", abs(mass.max() - 2.5) < 1e-12 and abs(mass.min() - 2.5) < 1e-12)
+        mass, density = vtk_to_numpy(pd.GetArray("mass")), vtk_to_numpy(pd.GetArray("density"))
+        check(f"{name}: volume mass / density = dx^2", abs(mass / density - 0.0025).max() < 1e-15)
         if kind == "fluid":
             y = vtk_to_numpy(data.GetPoints().GetData())[:, 1]
             p = vtk_to_numpy(pd.GetArray("pressure"))

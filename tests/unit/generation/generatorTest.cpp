@@ -166,6 +166,7 @@ TEST(generator, hydrostaticInitialState) {
         EXPECT_NEAR(p, 1000 * 9.81 * (1 - y), 1e-9);
         EXPECT_NEAR(eos.pressure(fluid.field("density").values[i]), p, 1e-8);
         EXPECT_GT(fluid.field("density").values[i], 1000.0);
+        EXPECT_NEAR(fluid.field("mass").values[i] / fluid.field("density").values[i], 0.05 * 0.05, 1e-17);
     }
     // walls below the water take the pressure continued below the bottom
     const ParticleSet& walls = set(sets, "walls");

@@ -76,6 +76,7 @@ TEST(continuityDensity, linearVelocityGivesMinusRhoDivergence) {
 }
 
 TEST(densityDiffusion, quadraticDensityDiffusesAtItsLaplacian) {
+    const DensityDiffusion<DensityDiffusionType::molteniColagrossi>::Local none{};
     LatticeFluid L(40, 0.01, 1.3, CubicSpline::support);
     const Real c = 0.5;  // rho = rho0 + c y^2: Laplacian 2c (and volumes equal to 1e-6)
     for (std::size_t i = 0; i < L.set.size(); ++i) L.set.field("density").values[i] = L.rho0 + c * L.x(i).y() * L.x(i).y();
@@ -89,6 +90,7 @@ TEST(densityDiffusion, quadraticDensityDiffusesAtItsLaplacian) {
     EXPECT_NEAR(moment, 1.0, 0.02);
     const Real delta = 0.1, c0 = 20;
     DensityDiffusion<DensityDiffusionType::molteniColagrossi> mc{delta * L.h * c0};
+    (void)none;
     std::vector<Real> drho(L.set.size());
     computeDensityRate<2, CubicSpline, DensityDiffusionType::molteniColagrossi>(L.input(), mc, drho.data());
     const Real expected = delta * L.h * c0 * 2 * c * moment;
@@ -102,7 +104,7 @@ TEST(densityDiffusion, fourtakasLeavesHydrostaticDensityAlone) {
     for (std::size_t i = 0; i < L.set.size(); ++i)
         L.set.field("density").values[i] = L.rho0 * std::pow(1 + L.rho0 * g * (H - L.x(i).y()) / B, 1 / gamma);
     const Real coefficient = 0.1 * L.h * c0;
-    DensityDiffusion<DensityDiffusionType::fourtakas> f{coefficient, L.rho0, L.rho0 * g / B, 1 / gamma};
+    DensityDiffusion<DensityDiffusionType::fourtakas> f{coefficient, g, L.rho0, B, 1 / gamma};
     DensityDiffusion<DensityDiffusionType::molteniColagrossi> mc{coefficient};
     std::vector<Real> rateF(L.set.size()), rateMC(L.set.size());
     computeDensityRate<2, CubicSpline, DensityDiffusionType::fourtakas>(L.input(Vec<2>(0, -g)), f, rateF.data());
@@ -111,11 +113,12 @@ TEST(densityDiffusion, fourtakasLeavesHydrostaticDensityAlone) {
     for (std::size_t i = 0; i < L.set.size(); ++i)
         if (L.interior(i, 2)) largestF = std::max(largestF, std::fabs(rateF[i])), largestMC = std::max(largestMC, std::fabs(rateMC[i]));
     // Molteni-Colagrossi diffuses the Tait curvature of the hydrostatic density (about
-    // rho'' = -3.6 kg/m^5 here); Fourtakas removes the hydrostatic part as linearised about
-    // the free surface, leaving 8-12% of it at these depths (measured: 0.0065-0.0135 against
-    // 0.11). A wrong sign of its correction would double the diffusion instead.
+    // rho'' = -3.6 kg/m^5 here: rates up to 0.12 kg/m^3/s). Fourtakas et al.'s correction
+    // about the free surface leaves 3-12% of it at depth (0.003-0.013, computed aside); taken
+    // about each particle's state, as implemented, under 2% (0.0005-0.002). A wrong sign of
+    // the correction would double the diffusion instead.
     EXPECT_GT(largestMC, 0.1);
-    EXPECT_LT(largestF, 0.15 * largestMC);
+    EXPECT_LT(largestF, 0.02 * largestMC);
 }
 
 TEST(artificialViscosity, actsOnApproachingPairsOnly) {

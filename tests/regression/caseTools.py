@@ -1,0 +1,76 @@
+"""Helpers of the regression tests: copy a tutorial, edit its dictionaries, run the suite's
+applications on it, read its time folders with VTK's readers, Shepard-interpolate a field."""
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+import xml.etree.ElementTree as ET
+
+import numpy as np
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+
+class Case:
+    def __init__(self, bindir, srcdir, tutorial):
+        self.bin = bindir
+        os.environ["SPH_ETC"] = os.path.join(srcdir, "etc")
+        self.root = os.path.join(tempfile.mkdtemp(), tutorial)
+        shutil.copytree(os.path.join(srcdir, "tutorials", tutorial), self.root)
+
+    def edit(self, dictionary, key, value):
+        """Set a top-level key of a dictionary (added when absent)."""
+        path = os.path.join(self.root, dictionary)
+        text = open(path).read()
+        line = f"{key}: {value}"
+        pattern = re.compile(rf"^{key}:.*$", re.M)
+        text = pattern.sub(line, text) if pattern.search(text) else text.rstrip("\n") + "\n" + line + "\n"
+        open(path, "w").write(text)
+
+    def run(self, app, check=True, **kw):
+        return subprocess.run([os.path.join(self.bin, app), "-case", self.root], check=check,
+                              capture_output=True, text=True, **kw)
+
+    def times(self, set_name="fluid"):
+        root = ET.parse(os.path.join(self.root, set_name + ".pvd")).getroot()
+        return [(float(d.get("timestep")), d.get("file")) for d in root.findall("./Collection/DataSet")]
+
+    def read(self, relative):
+        r = vtkXMLPolyDataReader()
+        r.SetFileName(os.path.join(self.root, relative))
+        r.Update()
+        out = r.GetOutput()
+        data = {"x": vtk_to_numpy(out.GetPoints().GetData()).copy()}
+        pd = out.GetPointData()
+        for i in range(pd.GetNumberOfArrays()):
+            data[pd.GetArrayName(i)] = vtk_to_numpy(pd.GetArray(i)).copy()
+        fd = out.GetFieldData()
+        data["dx"] = fd.GetArray("particleSpacing").GetValue(0)
+        data["time"] = fd.GetArray("TimeValue").GetValue(0)
+        return data
+
+    def clean(self):
+        shutil.rmtree(os.path.dirname(self.root))
+
+
+def cubic_spline_2d(r, h):
+    q = r / h
+    s = 10 / (7 * np.pi * h * h)
+    return s * np.where(q < 1, 1 - 1.5 * q ** 2 + 0.75 * q ** 3, np.where(q < 2, 0.25 * (2 - q) ** 3, 0))
+
+
+def shepard(data, field, points, h):
+    """Kernel-weighted (Shepard-normalised) value of a fluid field at points (cubic spline, 2D)."""
+    x = data["x"][:, :2]
+    out = []
+    for p in points:
+        w = cubic_spline_2d(np.linalg.norm(x - np.asarray(p), axis=1), h)
+        out.append((w * data[field]).sum() / w.sum())
+    return np.array(out)
+
+
+def report(failures, what, condition):
+    print(("ok   - " if condition else "FAIL - ") + what)
+    if not condition:
+        failures.append(what)

@@ -1,0 +1,124 @@
+#!/usr/bin/python3
+"""Regression tests of sphSolve on coarse versions of the tutorials.
+
+  hydrostatic  still tank (hydrostaticTank, dx = 0.05 m, 3 s): probe pressure within 1% of
+               rho0 g (H - y) below the surface layer, fluid still, no particle through a wall
+  damBreak     dam break (damBreak, dx = 0.04 m, to T = 3.1): surge front within 5% of the band
+               between Martin & Moyce and Koshizuka & Oka for 1 <= T <= 3, time shifted by 0.25
+  restart      a run restarted from a written time reproduces the next written state exactly
+  interrupt    SIGINT writes the current state, exits 130, and the run continues from it
+  blowUp       a violated limit stops the run with a message, exit 1, earlier states kept
+Usage: solverRegression.py <bin dir> <source dir> <test>
+"""
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from caseTools import Case, report, shepard  # noqa: E402
+
+bindir, srcdir, which = sys.argv[1:4]
+failures = []
+
+
+def hydrostatic():
+    c = Case(bindir, srcdir, "hydrostaticTank")
+    c.edit("system/sphGenerateDict", "dx", "0.05")
+    c.edit("system/controlDict", "endTime", "3")
+    c.edit("system/controlDict", "writeInterval", "1")
+    c.run("sphGenerate")
+    c.run("sphSolve")
+    H, g, rho0 = 0.9, 9.81, 1000.0
+    ys = np.array([0.1, 0.3, 0.5])
+    for t, f in c.times()[1:]:
+        d = c.read(f)
+        p = shepard(d, "pressure", [(x, y) for x in (0.5, 1.0, 1.5) for y in ys], 1.3 * d["dx"])
+        exact = np.tile(rho0 * g * (H - ys), 3)
+        err = np.abs(p / exact - 1).max()
+        report(failures, f"t = {t:g}: probe pressure within 1% of rho0 g (H - y) (largest {100 * err:.2f}%)", err < 0.01)
+        speed = np.linalg.norm(d["velocity"], axis=1).max()
+        report(failures, f"t = {t:g}: largest speed {speed:.2e} m/s < 1% of sqrt(g H)", speed < 0.01 * np.sqrt(g * H))
+        x = d["x"]
+        inside = (x[:, 0] > 0).all() and (x[:, 0] < 2).all() and (x[:, 1] > 0).all()
+        report(failures, f"t = {t:g}: no fluid particle through a wall", inside)
+    c.clean()
+
+
+def dam_break():
+    c = Case(bindir, srcdir, "damBreak")
+    c.edit("system/sphGenerateDict", "dx", "0.04")
+    c.edit("system/controlDict", "endTime", "0.7")
+    c.edit("system/controlDict", "writeInterval", "0.02")
+    c.run("sphGenerate")
+    c.run("sphSolve")
+    out = subprocess.run(["/usr/bin/python3", os.path.join(c.root, "surgeFront.py"), c.root, "--shift", "0.25",
+                          "--no-plot"], capture_output=True, text=True, check=True).stdout
+    worst = float(out.split(":")[-1].strip().rstrip("%"))
+    report(failures, f"surge front within 5% of the experiments' band, shift 0.25 ({worst:.1f}%)", worst < 5)
+    front = np.loadtxt(os.path.join(c.root, "surgeFront.csv"), delimiter=",", skiprows=1)
+    report(failures, "surge front advances monotonically", (np.diff(front[:, 1]) >= -1e-9).all())
+    c.clean()
+
+
+def restart():
+    c = Case(bindir, srcdir, "damBreak")
+    c.edit("system/sphGenerateDict", "dx", "0.05")
+    c.edit("system/controlDict", "endTime", "0.1")
+    c.edit("system/controlDict", "writeInterval", "0.05")
+    c.run("sphGenerate")
+    c.run("sphSolve")
+    reference = c.read("0.1/fluid.vtp")
+    import shutil
+    shutil.rmtree(os.path.join(c.root, "0.1"))
+    r = c.run("sphSolve")
+    report(failures, "restart starts from the latest time 0.05", "Starting from time 0.05" in r.stdout)
+    again = c.read("0.1/fluid.vtp")
+    same = all(np.array_equal(reference[k], again[k]) for k in ("x", "velocity", "density", "pressure", "acceleration"))
+    report(failures, "restarted run reproduces the uninterrupted state at 0.1 bit for bit", same)
+    c.clean()
+
+
+def interrupt():
+    c = Case(bindir, srcdir, "damBreak")
+    c.edit("system/sphGenerateDict", "dx", "0.02")
+    c.edit("system/controlDict", "endTime", "0.3")
+    c.edit("system/controlDict", "writeInterval", "0.3")
+    c.run("sphGenerate")
+    p = subprocess.Popen([os.path.join(bindir, "sphSolve"), "-case", c.root], stdout=subprocess.PIPE, text=True)
+    time.sleep(2.0)
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    report(failures, f"SIGINT: exit status 130 (got {p.returncode})", p.returncode == 130)
+    times = [t for t, _ in c.times()]
+    report(failures, f"SIGINT: the current state is written (times {times})", len(times) == 2 and 0 < times[1] < 0.3)
+    r = c.run("sphSolve", check=False)
+    report(failures, "the run continues from the interrupted state to the end", r.returncode == 0
+           and abs(c.times()[-1][0] - 0.3) < 1e-12)
+    c.clean()
+
+
+def blow_up():
+    c = Case(bindir, srcdir, "damBreak")
+    c.edit("system/sphGenerateDict", "dx", "0.05")
+    c.edit("system/controlDict", "endTime", "0.5")
+    c.edit("system/controlDict", "writeInterval", "0.01")
+    c.edit("system/controlDict", "limits", "{speed: 3}")
+    c.run("sphGenerate")
+    r = c.run("sphSolve", check=False)
+    report(failures, f"blow-up: exit status 1 (got {r.returncode})", r.returncode == 1)
+    report(failures, "blow-up: the message says when, where and which limit",
+           "blow-up at t =" in r.stderr and "fluid particle at (" in r.stderr and "limits.speed" in r.stderr)
+    times = c.times()
+    ok = all(c.read(f)["x"].shape[0] == 800 for _, f in times)
+    report(failures, f"blow-up: every written state is intact ({len(times)} times)", ok and len(times) >= 1)
+    c.clean()
+
+
+{"hydrostatic": hydrostatic, "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
+ "blowUp": blow_up}[which]()
+print(f"{len(failures)} failure(s)")
+sys.exit(1 if failures else 0)
