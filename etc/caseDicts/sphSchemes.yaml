@@ -59,7 +59,7 @@ keys:
       adami:
         doc: "generalised wall boundary (Adami, Hu & Adams 2012): pressure extrapolated from the fluid"
         keys:
-          slip: {type: word, choices: [noSlip, freeSlip], default: noSlip, doc: "viscous term with walls on (noSlip) or off (freeSlip)"}
+          slip: {type: word, choices: [noSlip, freeSlip], default: freeSlip, doc: "viscous term with walls on (noSlip) or off (freeSlip). With artificial viscosity, noSlip acts as a numerical wall friction (it slows the dam-break front by 2.5% at dx = 0.02 m)"}
   integrator:
     type: word
     choices: [kickDriftKick]

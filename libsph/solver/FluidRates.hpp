@@ -16,6 +16,7 @@
 #include "physics/DensityDiffusion.hpp"
 #include "physics/PressureGradient.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace sph {
@@ -43,6 +44,28 @@ struct RatesInput {
 
 //- For fluid particle i call fluidPair(j, rIJ, r2, gradW) for each fluid neighbour j != i and
 //  solidPair(solid, j, rIJ, r2, gradW) for each solid neighbour, within the kernel support
+//- The neighbours found by the density pass, kept with their kernel gradients for the
+//  acceleration pass of the same step (positions do not change in between): the second
+//  pass then neither searches cells nor evaluates the kernel. Fixed capacity per particle;
+//  a particle with more neighbours sets overflow and the pass is repeated with more room.
+template <int D>
+struct NeighbourList {
+    std::size_t capacity = 0;
+    std::vector<std::int32_t> fluidCount, solidCount, fluidIndex, solidIndex;  // solidIndex: j * 8 + solid
+    std::vector<Real> fluidGradW, solidGradW;
+    bool overflow = false;
+
+    void resize(std::size_t n, std::size_t perParticle) {
+        capacity = perParticle;
+        fluidCount.assign(n, 0);
+        solidCount.assign(n, 0);
+        fluidIndex.resize(n * capacity);
+        solidIndex.resize(n * capacity);
+        fluidGradW.resize(n * capacity * D);
+        solidGradW.resize(n * capacity * D);
+    }
+};
+
 template <int D, class Kernel, class FluidPair, class SolidPair>
 inline void forEachNeighbour(const RatesInput<D>& in, std::size_t i, FluidPair&& fluidPair, SolidPair&& solidPair) {
     const FluidArrays<D>& f = in.fluid;
@@ -70,56 +93,87 @@ inline void forEachNeighbour(const RatesInput<D>& in, std::size_t i, FluidPair&&
         });
 }
 
-//- d rho / dt of every fluid particle: continuity (fluid and solid neighbours) + diffusion (fluid)
+//- d rho / dt of every fluid particle: continuity (fluid and solid neighbours) + diffusion
+//  (fluid); records the neighbours and kernel gradients in list
 template <int D, class Kernel, DensityDiffusionType DT>
-void computeDensityRate(const RatesInput<D>& in, const DensityDiffusion<DT>& diffusion, Real* densityRate) {
+void computeDensityRate(const RatesInput<D>& in, const DensityDiffusion<DT>& diffusion, Real* densityRate,
+                        NeighbourList<D>& list) {
     const FluidArrays<D>& f = in.fluid;
-#pragma omp parallel for schedule(static)
+    const std::size_t C = list.capacity;
+    bool overflow = false;
+#pragma omp parallel for schedule(static) reduction(|| : overflow)
     for (std::size_t i = 0; i < f.n; ++i) {
         const Eigen::Map<const Vec<D>> vi(f.v + i * D);
         const Real rhoI = f.rho[i];
         const auto hydrostatic = diffusion.local(rhoI);
         Real drho = 0;
+        std::size_t nf = 0, ns = 0;
         forEachNeighbour<D, Kernel>(
             in, i,
             [&](Label j, const Vec<D>& rIJ, Real r2, const Vec<D>& gradW) {
                 const Vec<D> vIJ = vi - Eigen::Map<const Vec<D>>(f.v + j * D);
                 drho += ContinuityDensity::rate<D>(rhoI, f.m[j], f.rho[j], vIJ, gradW) +
                         diffusion.template rate<D>(rhoI, f.rho[j], f.m[j], rIJ, r2, in.up.dot(rIJ), gradW, hydrostatic);
+                if (nf < C) {
+                    list.fluidIndex[i * C + nf] = static_cast<std::int32_t>(j);
+                    Eigen::Map<Vec<D>>(list.fluidGradW.data() + (i * C + nf) * D) = gradW;
+                }
+                ++nf;
             },
             [&](const SolidNeighbours<D>& w, Label j, const Vec<D>&, Real, const Vec<D>& gradW) {
                 const Vec<D> vIJ = vi - Eigen::Map<const Vec<D>>(w.v + j * D);
                 drho += ContinuityDensity::rate<D>(rhoI, w.m[j], w.rho[j], vIJ, gradW);
+                if (ns < C) {
+                    list.solidIndex[i * C + ns] = static_cast<std::int32_t>(j * 8 + (&w - in.solids.data()));
+                    Eigen::Map<Vec<D>>(list.solidGradW.data() + (i * C + ns) * D) = gradW;
+                }
+                ++ns;
             });
         densityRate[i] = drho;
+        list.fluidCount[i] = static_cast<std::int32_t>(nf);
+        list.solidCount[i] = static_cast<std::int32_t>(ns);
+        if (nf > C || ns > C) overflow = true;
     }
+    list.overflow = overflow;
 }
 
-//- dv / dt of every fluid particle: pressure gradient + viscosity + gravity
+//- dv / dt of every fluid particle: pressure gradient + viscosity + gravity, over the
+//  neighbours the density pass recorded
 template <int D, class Kernel, PressureGradientForm PG>
-void computeAcceleration(const RatesInput<D>& in, Real* acceleration) {
+void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, Real* acceleration) {
     const FluidArrays<D>& f = in.fluid;
+    const std::size_t C = list.capacity;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < f.n; ++i) {
-        const Eigen::Map<const Vec<D>> vi(f.v + i * D);
+        const Eigen::Map<const Vec<D>> xi(f.x + i * D), vi(f.v + i * D);
         const Real rhoI = f.rho[i], pI = f.p[i];
         Vec<D> a = in.gravity;
-        forEachNeighbour<D, Kernel>(
-            in, i,
-            [&](Label j, const Vec<D>& rIJ, Real r2, const Vec<D>& gradW) {
-                const Real rhoJ = f.rho[j];
-                Real s = PressureGradient<PG>::factor(pI, rhoI, f.p[j], rhoJ);
-                if (in.viscosity)
-                    s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval(), rIJ, r2, rhoI, rhoJ);
-                a -= (f.m[j] * s) * gradW;
-            },
-            [&](const SolidNeighbours<D>& w, Label j, const Vec<D>& rIJ, Real r2, const Vec<D>& gradW) {
-                const Real rhoJ = w.rho[j];
-                Real s = PressureGradient<PG>::factor(pI, rhoI, w.p[j], rhoJ);
-                if (in.viscosity && w.viscous)
-                    s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(w.v + j * D)).eval(), rIJ, r2, rhoI, rhoJ);
-                a -= (w.m[j] * s) * gradW;
-            });
+        for (std::int32_t k = 0; k < list.fluidCount[i]; ++k) {
+            const std::size_t j = static_cast<std::size_t>(list.fluidIndex[i * C + k]);
+            const Eigen::Map<const Vec<D>> gradW(list.fluidGradW.data() + (i * C + k) * D);
+            const Real rhoJ = f.rho[j];
+            Real s = PressureGradient<PG>::factor(pI, rhoI, f.p[j], rhoJ);
+            if (in.viscosity) {
+                const Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
+                s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval(), rIJ,
+                                                   rIJ.squaredNorm(), rhoI, rhoJ);
+            }
+            a -= (f.m[j] * s) * gradW;
+        }
+        for (std::int32_t k = 0; k < list.solidCount[i]; ++k) {
+            const std::int32_t code = list.solidIndex[i * C + k];
+            const SolidNeighbours<D>& w = in.solids[code % 8];
+            const std::size_t j = static_cast<std::size_t>(code / 8);
+            const Eigen::Map<const Vec<D>> gradW(list.solidGradW.data() + (i * C + k) * D);
+            const Real rhoJ = w.rho[j];
+            Real s = PressureGradient<PG>::factor(pI, rhoI, w.p[j], rhoJ);
+            if (in.viscosity && w.viscous) {
+                const Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(w.x + j * D);
+                s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(w.v + j * D)).eval(), rIJ,
+                                                   rIJ.squaredNorm(), rhoI, rhoJ);
+            }
+            a -= (w.m[j] * s) * gradW;
+        }
         Eigen::Map<Vec<D>>(acceleration + i * D) = a;
     }
 }

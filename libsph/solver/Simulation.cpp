@@ -20,6 +20,8 @@ namespace sph {
 
 namespace {
 
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
 template <int D>
 std::string format(const Real* p) {
     std::ostringstream s;
@@ -152,18 +154,31 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
                 diffusion.linearEquationOfState = eos_.type == EquationOfState::Type::linear;
                 diffusion.B = diffusion.linearEquationOfState ? eos_.c0 * eos_.c0 : B;
                 diffusion.inverseGamma = 1 / eos_.gamma;
-                densityRate_ = [diffusion](const RatesInput<D>& in, Real* drho) {
-                    computeDensityRate<D, K, DT>(in, diffusion, drho);
+                densityRate_ = [diffusion](const RatesInput<D>& in, Real* drho, NeighbourList<D>& list) {
+                    computeDensityRate<D, K, DT>(in, diffusion, drho, list);
                 };
-                acceleration_ = [](const RatesInput<D>& in, Real* a) { computeAcceleration<D, K, PG>(in, a); };
+                acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a) {
+                    computeAcceleration<D, K, PG>(in, list, a);
+                };
             });
         });
     });
+
+    if (solids_.size() > 8) fail(c.timePath(start.name).string() + ": more than 8 wall and body sets");
+    // room for the neighbours of a particle compressed to densityRatio, with a margin
+    const Real supportVolume = D == 1 ? 2 * support : D == 2 ? M_PI * support * support
+                                                            : 4.0 / 3.0 * M_PI * support * support * support;
+    neighbours_.capacity =
+        static_cast<std::size_t>(std::ceil(control_.densityRatio * supportVolume / std::pow(dx_, D))) + 8;
 
     if (control_.nThreads > 0) omp_set_num_threads(control_.nThreads);
     sortFluid();
     if (!haveAcceleration) {
         updatePressure();
+        std::vector<Real> unused(fluid.size());
+        std::swap(unused, fluid.field("densityRate").values);
+        evaluateDensityRate();  // finds the neighbours; the rate itself is not applied
+        std::swap(unused, fluid.field("densityRate").values);
         evaluateAcceleration();
     }
     printHeader(start.name);
@@ -229,10 +244,25 @@ RatesInput<D> Simulation<D>::ratesInput() {
 }
 
 template <int D>
+void Simulation<D>::evaluateDensityRate() {
+    const std::size_t n = sets_[fluid_].size();
+    if (neighbours_.fluidCount.size() != n) neighbours_.resize(n, neighbours_.capacity);
+    while (true) {
+        densityRate_(ratesInput(), sets_[fluid_].data("densityRate"), neighbours_);
+        if (!neighbours_.overflow) break;
+        neighbours_.resize(n, neighbours_.capacity * 3 / 2 + 1);
+    }
+}
+
+template <int D>
 void Simulation<D>::evaluateAcceleration() {
     const RatesInput<D> in = ratesInput();
+    double t0 = now();
     for (std::size_t k = 0; k < solids_.size(); ++k) wallPressure_(in.fluid, k);
-    acceleration_(in, sets_[fluid_].data("acceleration"));
+    double t1 = now();
+    acceleration_(in, neighbours_, sets_[fluid_].data("acceleration"));
+    times_.wallPressure += t1 - t0;
+    times_.acceleration += now() - t1;
 }
 
 template <int D>
@@ -240,6 +270,7 @@ void Simulation<D>::step(Real dt) {
     ParticleSet& fluid = sets_[fluid_];
     const std::size_t n = fluid.size();
     const Real half = 0.5 * dt;
+    double t0 = now();
     {
         Real *x = fluid.data("position"), *v = fluid.data("velocity");
         const Real* a = fluid.data("acceleration");
@@ -250,16 +281,20 @@ void Simulation<D>::step(Real dt) {
                 x[i * D + d] += dt * v[i * D + d];
             }
     }
+    double t1 = now();
     sortFluid();
+    double t2 = now();
+    evaluateDensityRate();
     {
-        Real* drho = fluid.data("densityRate");
-        densityRate_(ratesInput(), drho);
+        const Real* drho = fluid.data("densityRate");
         Real* rho = fluid.data("density");
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) rho[i] += dt * drho[i];
     }
     updatePressure();
+    double t3 = now();
     evaluateAcceleration();
+    double t4 = now();
     {
         Real* v = fluid.data("velocity");
         const Real* a = fluid.data("acceleration");
@@ -269,6 +304,9 @@ void Simulation<D>::step(Real dt) {
     time_ += dt;
     ++step_;
     checkState();
+    times_.update += (t1 - t0) + (now() - t4);
+    times_.sort += t2 - t1;
+    times_.densityRate += t3 - t2;
 }
 
 template <int D>
@@ -376,6 +414,10 @@ int Simulation<D>::run() {
     }
     std::printf("\nEnd: %ld steps, %.1f s wall time, %.3g particle-steps/s\n", step_ - firstStep, seconds(),
                 static_cast<double>(particles) * (step_ - firstStep) / std::max(seconds(), 1e-9));
+    const PhaseTimes& p = times_;
+    std::printf("Time in: sort %.1f s, density rate %.1f s, wall pressure %.1f s, acceleration %.1f s, "
+                "update and checks %.1f s\n",
+                p.sort, p.densityRate, p.wallPressure, p.acceleration, p.update);
     return 0;
 }
 

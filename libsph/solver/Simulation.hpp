@@ -67,11 +67,24 @@ private:
     CellGrid<D> grid_;
     CellList<D> fluidCells_;
     std::vector<CellList<D>> solidCells_;
-    std::function<void(const RatesInput<D>&, Real*)> densityRate_, acceleration_;
+    std::function<void(const RatesInput<D>&, Real*, NeighbourList<D>&)> densityRate_;
+    std::function<void(const RatesInput<D>&, const NeighbourList<D>&, Real*)> acceleration_;
+    NeighbourList<D> neighbours_;
+    void evaluateDensityRate();
     std::function<void(const FluidArrays<D>&, std::size_t solid)> wallPressure_;
     ArtificialViscosity artificial_;
     Real time_ = 0;
     mutable Real maxSpeed_ = 0;
+
+public:
+    //- Wall-clock seconds spent in each phase of the step
+    struct PhaseTimes {
+        double sort = 0, densityRate = 0, wallPressure = 0, acceleration = 0, update = 0;
+    };
+    const PhaseTimes& phaseTimes() const { return times_; }
+
+private:
+    PhaseTimes times_;
     long step_ = 0;
 };
 

@@ -44,4 +44,22 @@ struct LatticeFluid {
     }
 };
 
+//- The density pass alone (its neighbour list discarded)
+template <class K, DensityDiffusionType DT>
+void densityRate(const RatesInput<2>& in, const DensityDiffusion<DT>& diffusion, Real* out) {
+    NeighbourList<2> list;
+    list.resize(in.fluid.n, 128);
+    computeDensityRate<2, K, DT>(in, diffusion, out, list);
+}
+
+//- The acceleration pass over the neighbours a density pass finds
+template <class K, PressureGradientForm PG>
+void acceleration(const RatesInput<2>& in, Real* out) {
+    NeighbourList<2> list;
+    list.resize(in.fluid.n, 128);
+    std::vector<Real> unused(in.fluid.n);
+    computeDensityRate<2, K, DensityDiffusionType::none>(in, {}, unused.data(), list);
+    computeAcceleration<2, K, PG>(in, list, out);
+}
+
 }  // namespace sph::test

@@ -39,9 +39,9 @@ void checkPressureGradient(Real hdx, Real consistency) {
     for (auto form : {PressureGradientForm::symmetric, PressureGradientForm::squared}) {
         std::vector<Real> a(L.set.size() * 2);
         if (form == PressureGradientForm::symmetric)
-            computeAcceleration<2, K, PressureGradientForm::symmetric>(L.input(), a.data());
+            test::acceleration<K, PressureGradientForm::symmetric>(L.input(), a.data());
         else
-            computeAcceleration<2, K, PressureGradientForm::squared>(L.input(), a.data());
+            test::acceleration<K, PressureGradientForm::squared>(L.input(), a.data());
         int checked = 0;
         for (std::size_t i = 0; i < L.set.size(); ++i) {
             if (!L.interior(i, K::support)) continue;
@@ -69,7 +69,7 @@ TEST(continuityDensity, linearVelocityGivesMinusRhoDivergence) {
     A << 2.0, 0.5, -1.0, 0.7;  // divergence 2.7 1/s
     for (std::size_t i = 0; i < L.set.size(); ++i) L.set.vec<2>("velocity", i) = A * L.x(i);
     std::vector<Real> drho(L.set.size());
-    computeDensityRate<2, CubicSpline, DensityDiffusionType::none>(L.input(), {}, drho.data());
+    test::densityRate<CubicSpline, DensityDiffusionType::none>(L.input(), {}, drho.data());
     const Real M = latticeGradientMoment<CubicSpline>(1.3);
     for (std::size_t i = 0; i < L.set.size(); ++i)
         if (L.interior(i, 2)) EXPECT_NEAR(drho[i], -L.rho0 * 2.7 * M, 2.7 * L.rho0 * 1e-10);
@@ -92,7 +92,7 @@ TEST(densityDiffusion, quadraticDensityDiffusesAtItsLaplacian) {
     DensityDiffusion<DensityDiffusionType::molteniColagrossi> mc{delta * L.h * c0};
     (void)none;
     std::vector<Real> drho(L.set.size());
-    computeDensityRate<2, CubicSpline, DensityDiffusionType::molteniColagrossi>(L.input(), mc, drho.data());
+    test::densityRate<CubicSpline, DensityDiffusionType::molteniColagrossi>(L.input(), mc, drho.data());
     const Real expected = delta * L.h * c0 * 2 * c * moment;
     for (std::size_t i = 0; i < L.set.size(); ++i)
         if (L.interior(i, 2)) EXPECT_NEAR(drho[i], expected, 1e-3 * expected);  // V_j = m / rho_j varies by 1e-4
@@ -107,8 +107,8 @@ TEST(densityDiffusion, fourtakasLeavesHydrostaticDensityAlone) {
     DensityDiffusion<DensityDiffusionType::fourtakas> f{coefficient, g, L.rho0, B, 1 / gamma};
     DensityDiffusion<DensityDiffusionType::molteniColagrossi> mc{coefficient};
     std::vector<Real> rateF(L.set.size()), rateMC(L.set.size());
-    computeDensityRate<2, CubicSpline, DensityDiffusionType::fourtakas>(L.input(Vec<2>(0, -g)), f, rateF.data());
-    computeDensityRate<2, CubicSpline, DensityDiffusionType::molteniColagrossi>(L.input(Vec<2>(0, -g)), mc, rateMC.data());
+    test::densityRate<CubicSpline, DensityDiffusionType::fourtakas>(L.input(Vec<2>(0, -g)), f, rateF.data());
+    test::densityRate<CubicSpline, DensityDiffusionType::molteniColagrossi>(L.input(Vec<2>(0, -g)), mc, rateMC.data());
     Real largestF = 0, largestMC = 0;
     for (std::size_t i = 0; i < L.set.size(); ++i)
         if (L.interior(i, 2)) largestF = std::max(largestF, std::fabs(rateF[i])), largestMC = std::max(largestMC, std::fabs(rateMC[i]));
@@ -134,6 +134,6 @@ TEST(artificialViscosity, actsOnApproachingPairsOnly) {
     in.viscosity = true;
     in.artificial = av;
     std::vector<Real> a(L.set.size() * 2);
-    computeAcceleration<2, CubicSpline, PressureGradientForm::symmetric>(in, a.data());
+    test::acceleration<CubicSpline, PressureGradientForm::symmetric>(in, a.data());
     for (Real v : a) EXPECT_EQ(v, 0.0);
 }
