@@ -11,6 +11,7 @@
 //     neighbours; the viscous term sees the wall's velocity (no-slip) or is off (free-slip).
 
 #include "core/Types.hpp"
+#include "kernels/Kernels.hpp"
 #include "neighbours/CellList.hpp"
 #include "physics/EquationOfState.hpp"
 
@@ -34,7 +35,8 @@ template <int D, class Kernel>
 void extrapolateWallPressure(const CellGrid<D>& grid, const std::vector<Label>& fluidStart, const FluidArrays<D>& fluid,
                              const std::vector<long>& wallCells, SolidArrays<D> wall, const Vec<D>& gravity, Real h,
                              const EquationOfState& eos) {
-    const Real support2 = Kernel::support * h * Kernel::support * h;
+    const KernelAt<Kernel, D> kernel(h);
+    const Real support2 = kernel.support2;
     const Vec<D> g = gravity - wall.acceleration;
 #pragma omp parallel for schedule(static)
     for (std::size_t w = 0; w < wall.n; ++w) {
@@ -46,7 +48,7 @@ void extrapolateWallPressure(const CellGrid<D>& grid, const std::vector<Label>& 
                 const Vec<D> r = xw - Eigen::Map<const Vec<D>>(fluid.x + f * D);
                 const Real r2 = r.squaredNorm();
                 if (r2 >= support2) continue;
-                const Real W = Kernel::template W<D>(std::sqrt(r2), h);
+                const Real W = kernel.W(std::sqrt(r2));
                 sumW += W;
                 sumPW += fluid.p[f] * W;
                 sumRhoRW += (fluid.rho[f] * W) * r;

@@ -19,21 +19,22 @@ struct CubicSpline {
         if constexpr (D == 2) return 10.0 / (7.0 * M_PI * h * h);
         return 1.0 / (M_PI * h * h * h);
     }
+    //- Shape f(q) and its derivative: W = sigma f(r/h), dW/dr = sigma f'(r/h) / h
     template <int D>
-    static Real W(Real r, Real h) {
-        const Real q = r / h;
+    static Real f(Real q) {
         if (q >= 2) return 0;
-        const Real f = q < 1 ? 1 - 1.5 * q * q + 0.75 * q * q * q : 0.25 * (2 - q) * (2 - q) * (2 - q);
-        return sigma<D>(h) * f;
+        return q < 1 ? 1 - 1.5 * q * q + 0.75 * q * q * q : 0.25 * (2 - q) * (2 - q) * (2 - q);
     }
+    template <int D>
+    static Real df(Real q) {
+        if (q >= 2) return 0;
+        return q < 1 ? -3 * q + 2.25 * q * q : -0.75 * (2 - q) * (2 - q);
+    }
+    template <int D>
+    static Real W(Real r, Real h) { return sigma<D>(h) * f<D>(r / h); }
     //- dW/dr
     template <int D>
-    static Real dWdr(Real r, Real h) {
-        const Real q = r / h;
-        if (q >= 2) return 0;
-        const Real df = q < 1 ? -3 * q + 2.25 * q * q : -0.75 * (2 - q) * (2 - q);
-        return sigma<D>(h) * df / h;
-    }
+    static Real dWdr(Real r, Real h) { return sigma<D>(h) * df<D>(r / h) / h; }
 };
 
 }  // namespace sph

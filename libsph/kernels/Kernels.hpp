@@ -21,6 +21,17 @@ decltype(auto) withKernel(const std::string& name, F&& f) {
     fail("unknown kernel '" + name + "' (expected cubicSpline, wendlandC2 or quinticSpline)");
 }
 
+//- A kernel at a fixed smoothing length, its constants computed once (for the particle loops)
+template <class K, int D>
+struct KernelAt {
+    Real h, invH, sigma, support, support2;
+    explicit KernelAt(Real h_)
+        : h(h_), invH(1 / h_), sigma(K::template sigma<D>(h_)), support(K::support * h_), support2(support * support) {}
+    Real W(Real r) const { return sigma * K::template f<D>(r * invH); }
+    //- (dW/dr) / r: the factor that turns r_ij into grad_i W_ij
+    Real gradientFactor(Real r) const { return sigma * invH * K::template df<D>(r * invH) / r; }
+};
+
 //- Support radius of the named kernel in units of h
 inline Real kernelSupport(const std::string& name) {
     return withKernel(name, [](auto kernel) { return decltype(kernel)::support; });

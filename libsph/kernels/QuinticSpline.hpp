@@ -21,16 +21,19 @@ struct QuinticSpline {
         if constexpr (D == 2) return 7.0 / (478.0 * M_PI * h * h);
         return 1.0 / (120.0 * M_PI * h * h * h);
     }
+    //- Shape f(q) and its derivative: W = sigma f(r/h), dW/dr = sigma f'(r/h) / h
     template <int D>
-    static Real W(Real r, Real h) {
-        const Real q = r / h;
-        return sigma<D>(h) * (pow5(3 - q) - 6 * pow5(2 - q) + 15 * pow5(1 - q));
+    static Real f(Real q) {
+        return pow5(3 - q) - 6 * pow5(2 - q) + 15 * pow5(1 - q);
     }
     template <int D>
-    static Real dWdr(Real r, Real h) {
-        const Real q = r / h;
-        return -5 * sigma<D>(h) * (pow4(3 - q) - 6 * pow4(2 - q) + 15 * pow4(1 - q)) / h;
+    static Real df(Real q) {
+        return -5 * (pow4(3 - q) - 6 * pow4(2 - q) + 15 * pow4(1 - q));
     }
+    template <int D>
+    static Real W(Real r, Real h) { return sigma<D>(h) * f<D>(r / h); }
+    template <int D>
+    static Real dWdr(Real r, Real h) { return sigma<D>(h) * df<D>(r / h) / h; }
 
 private:
     static Real pow4(Real x) { return x > 0 ? x * x * x * x : 0; }

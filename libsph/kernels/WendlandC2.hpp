@@ -20,22 +20,25 @@ struct WendlandC2 {
         if constexpr (D == 2) return 7.0 / (4.0 * M_PI * h * h);
         return 21.0 / (16.0 * M_PI * h * h * h);
     }
+    //- Shape f(q) and its derivative: W = sigma f(r/h), dW/dr = sigma f'(r/h) / h
     template <int D>
-    static Real W(Real r, Real h) {
-        const Real q = r / h;
+    static Real f(Real q) {
         if (q >= 2) return 0;
         const Real s = 1 - 0.5 * q;
-        if constexpr (D == 1) return sigma<D>(h) * s * s * s * (1.5 * q + 1);
-        return sigma<D>(h) * s * s * s * s * (2 * q + 1);
+        if constexpr (D == 1) return s * s * s * (1.5 * q + 1);
+        return s * s * s * s * (2 * q + 1);
     }
     template <int D>
-    static Real dWdr(Real r, Real h) {
-        const Real q = r / h;
+    static Real df(Real q) {
         if (q >= 2) return 0;
         const Real s = 1 - 0.5 * q;
-        if constexpr (D == 1) return sigma<D>(h) * (-3 * q * s * s) / h;
-        return sigma<D>(h) * (-5 * q * s * s * s) / h;
+        if constexpr (D == 1) return -3 * q * s * s;
+        return -5 * q * s * s * s;
     }
+    template <int D>
+    static Real W(Real r, Real h) { return sigma<D>(h) * f<D>(r / h); }
+    template <int D>
+    static Real dWdr(Real r, Real h) { return sigma<D>(h) * df<D>(r / h) / h; }
 };
 
 }  // namespace sph

@@ -7,10 +7,11 @@
 namespace sph {
 
 template <int D>
-CellGrid<D> CellGrid<D>::cover(const BoundBox<D>& domain, Real cellSize) {
+CellGrid<D> CellGrid<D>::cover(const BoundBox<D>& domain, Real cellSize, long reach) {
     CellGrid g;
     g.origin = domain.min;
     g.size = cellSize;
+    g.reach = reach;
     for (int d = 0; d < D; ++d) {
         g.n[d] = std::max<long>(1, static_cast<long>(std::ceil((domain.max[d] - domain.min[d]) / cellSize)));
     }

@@ -5,7 +5,9 @@
 //     scatter to cell order. The set is then permuted into that order, so the particles of a
 //     cell, and of a row of adjacent cells, are contiguous in memory: the pair loop visits
 //     3^(D-1) contiguous ranges per particle. Cells are one kernel support wide and cover
-//     the case's domain; a particle outside it is reported, not dropped.
+//     the case's domain; a particle outside it is reported, not dropped. Cells may be a
+//     fraction 1/reach of the search radius, the search then spanning reach cells each side:
+//     half-support cells (reach 2) visit 42 dx^2 of candidates instead of 61 in 2D.
 
 #include "core/Types.hpp"
 #include "geometry/Shape.hpp"
@@ -20,9 +22,10 @@ struct CellGrid {
     Vec<D> origin;
     Real size = 1;
     std::array<long, D> n{};
+    long reach = 1;  // cells searched on each side: ceil(search radius / size)
 
-    //- Cells of at least cellSize covering the domain
-    static CellGrid cover(const BoundBox<D>& domain, Real cellSize);
+    //- Cells of at least cellSize covering the domain, searched to reach cells on each side
+    static CellGrid cover(const BoundBox<D>& domain, Real cellSize, long reach = 1);
     long count() const {
         long c = 1;
         for (int d = 0; d < D; ++d) c *= n[d];
@@ -64,21 +67,22 @@ private:
     std::vector<Label> order_, start_;
 };
 
-//- Call f(begin, end) for the contiguous index ranges of the 3^D cells around cell
+//- Call f(begin, end) for the contiguous index ranges of the (2 reach + 1)^D cells around cell
 template <int D, class F>
 inline void forNeighbourRanges(const CellGrid<D>& grid, const std::vector<Label>& start, long cell, F&& f) {
     const auto k = grid.coordinates(cell);
-    const long x0 = std::max<long>(k[0] - 1, 0), x1 = std::min<long>(k[0] + 1, grid.n[0] - 1);
+    const long r = grid.reach;
+    const long x0 = std::max<long>(k[0] - r, 0), x1 = std::min<long>(k[0] + r, grid.n[0] - 1);
     if constexpr (D == 1) {
         f(start[x0], start[x1 + 1]);
     } else if constexpr (D == 2) {
-        for (long y = std::max<long>(k[1] - 1, 0); y <= std::min<long>(k[1] + 1, grid.n[1] - 1); ++y) {
+        for (long y = std::max<long>(k[1] - r, 0); y <= std::min<long>(k[1] + r, grid.n[1] - 1); ++y) {
             const long row = y * grid.n[0];
             f(start[row + x0], start[row + x1 + 1]);
         }
     } else {
-        for (long z = std::max<long>(k[2] - 1, 0); z <= std::min<long>(k[2] + 1, grid.n[2] - 1); ++z)
-            for (long y = std::max<long>(k[1] - 1, 0); y <= std::min<long>(k[1] + 1, grid.n[1] - 1); ++y) {
+        for (long z = std::max<long>(k[2] - r, 0); z <= std::min<long>(k[2] + r, grid.n[2] - 1); ++z)
+            for (long y = std::max<long>(k[1] - r, 0); y <= std::min<long>(k[1] + r, grid.n[1] - 1); ++y) {
                 const long row = (z * grid.n[1] + y) * grid.n[0];
                 f(start[row + x0], start[row + x1 + 1]);
             }

@@ -8,10 +8,10 @@
 namespace sph {
 
 struct ContinuityDensity {
-    //- Contribution of neighbour j to d rho_i / dt
+    //- Contribution of neighbour j of volume V_j = m_j / rho_j to d rho_i / dt
     template <int D>
-    static Real rate(Real rhoI, Real mJ, Real rhoJ, const Vec<D>& vIJ, const Vec<D>& gradW) {
-        return rhoI * mJ / rhoJ * vIJ.dot(gradW);
+    static Real rate(Real rhoI, Real volumeJ, const Vec<D>& vIJ, const Vec<D>& gradW) {
+        return rhoI * volumeJ * vIJ.dot(gradW);
     }
 };
 

@@ -39,24 +39,24 @@ struct DensityDiffusion {
         } else {
             if (linearEquationOfState) return {rhoI * g / B, 0};
             // rho(p) = rho0 X^(1/gamma), X = (p - pb)/B + 1 = (rho/rho0)^gamma; u = rho_i g z / (B X_i)
-            const Real X = std::pow(rhoI / rho0, 1 / inverseGamma);
+            const Real x = rhoI / rho0, x2 = x * x;
+            const Real X = inverseGamma == 1.0 / 7.0 ? x2 * x2 * x2 * x : std::pow(x, 1 / inverseGamma);
             const Real k = rhoI * g / (B * X);
             return {rhoI * inverseGamma * k, rhoI * inverseGamma * (inverseGamma - 1) * 0.5 * k * k};
         }
     }
 
-    //- Contribution of neighbour j; rIJ = x_i - x_j, zIJ = height difference z_i - z_j
-    template <int D>
-    Real rate(Real rhoI, Real rhoJ, Real mJ, const Vec<D>& rIJ, Real r2, Real zIJ, const Vec<D>& gradW,
-              const Local& hydrostatic) const {
+    //- Contribution of neighbour j of volume V_j = m_j / rho_j; gradientFactor F is
+    //  (dW/dr) / r, so that grad_i W_ij = F r_ij and psi_ij . grad_i W_ij = -2 (rho_j - rho_i) F;
+    //  zIJ = height difference z_i - z_j
+    Real rate(Real rhoI, Real rhoJ, Real volumeJ, Real gradientFactor, Real zIJ, const Local& hydrostatic) const {
         if constexpr (type == DensityDiffusionType::none) {
             return 0;
         } else {
             Real difference = rhoJ - rhoI;
             if constexpr (type == DensityDiffusionType::fourtakas)
                 difference -= (hydrostatic.c1 + hydrostatic.c2 * zIJ) * zIJ;
-            // psi_ij . grad W with r_ji = -r_ij
-            return coefficient * 2 * difference * (-rIJ.dot(gradW)) / r2 * mJ / rhoJ;
+            return -2 * coefficient * difference * gradientFactor * volumeJ;
         }
     }
 };

@@ -23,7 +23,15 @@ struct EquationOfState {
     Real pressure(Real rho) const {
         if (type == Type::linear) return c0 * c0 * (rho - rho0) + backgroundPressure;
         const Real B = rho0 * c0 * c0 / gamma;
-        return B * (std::pow(rho / rho0, gamma) - 1) + backgroundPressure;
+        return B * (powerGamma(rho / rho0) - 1) + backgroundPressure;
+    }
+    //- x^gamma, by multiplication for the usual gamma = 7
+    Real powerGamma(Real x) const {
+        if (gamma == 7) {
+            const Real x2 = x * x;
+            return x2 * x2 * x2 * x;
+        }
+        return std::pow(x, gamma);
     }
     Real density(Real p) const {
         if (type == Type::linear) return rho0 + (p - backgroundPressure) / (c0 * c0);

@@ -11,6 +11,7 @@
 //     density the wall boundary gave them.
 
 #include "boundaries/AdamiWall.hpp"
+#include "kernels/Kernels.hpp"
 #include "physics/ArtificialViscosity.hpp"
 #include "physics/ContinuityDensity.hpp"
 #include "physics/DensityDiffusion.hpp"
@@ -42,8 +43,9 @@ struct RatesInput {
     ArtificialViscosity artificial;
 };
 
-//- For fluid particle i call fluidPair(j, rIJ, r2, gradW) for each fluid neighbour j != i and
-//  solidPair(solid, j, rIJ, r2, gradW) for each solid neighbour, within the kernel support
+//- For fluid particle i call fluidPair(j, rIJ, F, gradW) for each fluid neighbour j != i and
+//  solidPair(solid, j, rIJ, F, gradW) for each solid neighbour, within the kernel support;
+//  F = (dW/dr) / r, gradW = F r_ij
 //- The neighbours found by the density pass, kept with their kernel gradients for the
 //  acceleration pass of the same step (positions do not change in between): the second
 //  pass then neither searches cells nor evaluates the kernel. Fixed capacity per particle;
@@ -69,7 +71,8 @@ struct NeighbourList {
 template <int D, class Kernel, class FluidPair, class SolidPair>
 inline void forEachNeighbour(const RatesInput<D>& in, std::size_t i, FluidPair&& fluidPair, SolidPair&& solidPair) {
     const FluidArrays<D>& f = in.fluid;
-    const Real h = in.h, support2 = Kernel::support * h * Kernel::support * h;
+    const KernelAt<Kernel, D> kernel(in.h);
+    const Real support2 = kernel.support2;
     const Eigen::Map<const Vec<D>> xi(f.x + i * D);
     const long cell = (*in.fluidCells)[i];
     forNeighbourRanges<D>(*in.grid, *in.fluidStart, cell, [&](Label begin, Label end) {
@@ -77,8 +80,8 @@ inline void forEachNeighbour(const RatesInput<D>& in, std::size_t i, FluidPair&&
             const Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
             const Real r2 = rIJ.squaredNorm();
             if (r2 >= support2 || static_cast<std::size_t>(j) == i) continue;
-            const Real r = std::sqrt(r2);
-            fluidPair(j, rIJ, r2, ((Kernel::template dWdr<D>(r, h) / r) * rIJ).eval());
+            const Real F = kernel.gradientFactor(std::sqrt(r2));
+            fluidPair(j, rIJ, F, (F * rIJ).eval());
         }
     });
     for (const SolidNeighbours<D>& w : in.solids)
@@ -87,8 +90,8 @@ inline void forEachNeighbour(const RatesInput<D>& in, std::size_t i, FluidPair&&
                 const Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(w.x + j * D);
                 const Real r2 = rIJ.squaredNorm();
                 if (r2 >= support2) continue;
-                const Real r = std::sqrt(r2);
-                solidPair(w, j, rIJ, r2, ((Kernel::template dWdr<D>(r, h) / r) * rIJ).eval());
+                const Real F = kernel.gradientFactor(std::sqrt(r2));
+                solidPair(w, j, rIJ, F, (F * rIJ).eval());
             }
         });
 }
@@ -110,10 +113,11 @@ void computeDensityRate(const RatesInput<D>& in, const DensityDiffusion<DT>& dif
         std::size_t nf = 0, ns = 0;
         forEachNeighbour<D, Kernel>(
             in, i,
-            [&](Label j, const Vec<D>& rIJ, Real r2, const Vec<D>& gradW) {
+            [&](Label j, const Vec<D>& rIJ, Real F, const Vec<D>& gradW) {
                 const Vec<D> vIJ = vi - Eigen::Map<const Vec<D>>(f.v + j * D);
-                drho += ContinuityDensity::rate<D>(rhoI, f.m[j], f.rho[j], vIJ, gradW) +
-                        diffusion.template rate<D>(rhoI, f.rho[j], f.m[j], rIJ, r2, in.up.dot(rIJ), gradW, hydrostatic);
+                const Real volumeJ = f.m[j] / f.rho[j];
+                drho += ContinuityDensity::rate<D>(rhoI, volumeJ, vIJ, gradW) +
+                        diffusion.rate(rhoI, f.rho[j], volumeJ, F, in.up.dot(rIJ), hydrostatic);
                 if (nf < C) {
                     list.fluidIndex[i * C + nf] = static_cast<std::int32_t>(j);
                     Eigen::Map<Vec<D>>(list.fluidGradW.data() + (i * C + nf) * D) = gradW;
@@ -122,7 +126,7 @@ void computeDensityRate(const RatesInput<D>& in, const DensityDiffusion<DT>& dif
             },
             [&](const SolidNeighbours<D>& w, Label j, const Vec<D>&, Real, const Vec<D>& gradW) {
                 const Vec<D> vIJ = vi - Eigen::Map<const Vec<D>>(w.v + j * D);
-                drho += ContinuityDensity::rate<D>(rhoI, w.m[j], w.rho[j], vIJ, gradW);
+                drho += ContinuityDensity::rate<D>(rhoI, w.m[j] / w.rho[j], vIJ, gradW);
                 if (ns < C) {
                     list.solidIndex[i * C + ns] = static_cast<std::int32_t>(j * 8 + (&w - in.solids.data()));
                     Eigen::Map<Vec<D>>(list.solidGradW.data() + (i * C + ns) * D) = gradW;

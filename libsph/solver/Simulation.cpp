@@ -120,7 +120,7 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
     attributes["domainMax"] = std::vector<Real>(domain_.max.data(), domain_.max.data() + D);
 
     const Real support = kernelSupport(scheme_.kernel) * h_;
-    grid_ = CellGrid<D>::cover(domain_, support);
+    grid_ = CellGrid<D>::cover(domain_, 0.5 * support, 2);
     solidCells_.resize(solids_.size());
     for (std::size_t k = 0; k < solids_.size(); ++k) {
         ParticleSet& solid = sets_[solids_[k]];
