@@ -33,3 +33,9 @@ foreach(case hydrostatic damBreak restart interrupt blowUp)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/solverRegression.py
                    ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${case})
 endforeach()
+
+# Benchmark (not a test): cmake --build build --target bench
+add_executable(damBreakBench benchmarks/damBreakBench.cpp)
+target_link_libraries(damBreakBench PRIVATE sph)
+target_compile_definitions(damBreakBench PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_custom_target(bench COMMAND damBreakBench DEPENDS damBreakBench USES_TERMINAL)

@@ -54,7 +54,7 @@ void ensureField(ParticleSet& set, const std::string& name, const std::string& u
 }  // namespace
 
 template <int D>
-Simulation<D>::Simulation(const Case& c) : case_(c) {
+Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     control_ = RunControl::read(c);
     scheme_ = SchemeSettings::read(c);
     const Dictionary properties = Dictionary::read(c.constant("fluidProperties"), "fluidProperties");
@@ -181,7 +181,7 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
         std::swap(unused, fluid.field("densityRate").values);
         evaluateAcceleration();
     }
-    printHeader(start.name);
+    if (log) printHeader(start.name);
 }
 
 template <int D>
@@ -310,6 +310,14 @@ void Simulation<D>::step(Real dt) {
 }
 
 template <int D>
+std::size_t Simulation<D>::pairCount() const {
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < neighbours_.fluidCount.size(); ++i)
+        pairs += neighbours_.fluidCount[i] + neighbours_.solidCount[i];
+    return pairs;
+}
+
+template <int D>
 Real Simulation<D>::stableTimeStep() const {
     const ParticleSet& fluid = sets_[fluid_];
     const Real *v = fluid.data("velocity"), *a = fluid.data("acceleration");
@@ -414,6 +422,8 @@ int Simulation<D>::run() {
     }
     std::printf("\nEnd: %ld steps, %.1f s wall time, %.3g particle-steps/s\n", step_ - firstStep, seconds(),
                 static_cast<double>(particles) * (step_ - firstStep) / std::max(seconds(), 1e-9));
+    std::printf("Neighbours per fluid particle (fluid and solid, last step): %.1f\n",
+                static_cast<double>(pairCount()) / std::max<std::size_t>(1, particles));
     const PhaseTimes& p = times_;
     std::printf("Time in: sort %.1f s, density rate %.1f s, wall pressure %.1f s, acceleration %.1f s, "
                 "update and checks %.1f s\n",

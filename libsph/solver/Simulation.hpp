@@ -33,7 +33,8 @@ namespace sph {
 template <int D>
 class Simulation {
 public:
-    explicit Simulation(const Case& c);
+    //- Set up the run; log: print the run's header
+    explicit Simulation(const Case& c, bool log = true);
 
     //- Run to endTime; returns the exit status (0, or 128 + signal when interrupted)
     int run();
@@ -43,6 +44,9 @@ public:
     Real stableTimeStep() const;
     Real time() const { return time_; }
     const ParticleSet& fluid() const { return sets_[fluid_]; }
+    //- Fluid-fluid and fluid-solid pairs within the support in the last step (each counted
+    //  once per fluid particle that sees it)
+    std::size_t pairCount() const;
     const std::vector<ParticleSet>& sets() const { return sets_; }
 
 private:
