@@ -68,3 +68,18 @@ keys:
     keys:
       densityRatio: {type: scalar, range: "(1, inf)", default: 1.5, doc: "rho / rho0 must stay within [1 / densityRatio, densityRatio]"}
       speed: {type: scalar, unit: m/s, range: "(0, inf)", optional: true, doc: "largest particle speed (absent - c0)"}
+  functions:
+    type: list
+    default: []
+    doc: function objects run with the solver, each writing to postProcessing/<name>/<startTime>/
+    element:
+      type: select
+      doc: a function object, chosen by its type
+      types:
+        probes:
+          doc: "fluid fields at fixed points (Shepard-normalised kernel interpolation), to <name>.dat; nan where dry"
+          keys:
+            name: {type: word, default: probes, doc: name of the output folder and file}
+            fields: {type: wordList, default: [pressure], doc: "fluid fields to sample (pressure, density, velocity, ...)"}
+            points: {type: vectorList, unit: m, required: true, doc: "the points [[x, y], ...]"}
+            writeInterval: {type: scalar, unit: s, range: "(0, inf)", optional: true, doc: "simulated time between samples (absent - every step)"}

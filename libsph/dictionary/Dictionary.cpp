@@ -126,6 +126,11 @@ public:
                     bad(what);
                 }
             }
+        } else if (type == "wordList") {
+            if (!value.IsSequence()) bad("a list of words such as [pressure, velocity]");
+            for (std::size_t i = 0; i < value.size(); ++i)
+                if (!value[i].IsScalar())
+                    fail(locate(file_, value[i], value, path + "[" + std::to_string(i) + "]") + ": expected a word");
         } else if (type == "vectorList") {
             if (!value.IsSequence()) bad("a list of vectors such as [[0, 0], [1, 0]]");
             for (std::size_t i = 0; i < value.size(); ++i) {
@@ -309,6 +314,10 @@ Real Dictionary::scalar(const std::string& key) const { return entry(key).as<Rea
 long Dictionary::integer(const std::string& key) const { return entry(key).as<long>(); }
 std::string Dictionary::word(const std::string& key) const { return entry(key).as<std::string>(); }
 bool Dictionary::boolean(const std::string& key) const { return entry(key).as<bool>(); }
+
+std::vector<std::string> Dictionary::wordList(const std::string& key) const {
+    return entry(key).as<std::vector<std::string>>();
+}
 
 std::vector<Real> Dictionary::scalarList(const std::string& key) const {
     return entry(key).as<std::vector<Real>>();

@@ -136,6 +136,7 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     const Real B = eos_.rho0 * eos_.c0 * eos_.c0 / eos_.gamma;
     withKernel(scheme_.kernel, [&](auto kernel) {
         using K = decltype(kernel);
+        kernelW_ = [k = KernelAt<K, D>(h_)](Real r) { return k.W(r); };
         wallPressure_ = [this](const FluidArrays<D>& f, std::size_t k) {
             ParticleSet& solid = sets_[solids_[k]];
             extrapolateWallPressure<D, K>(grid_, fluidCells_.start(), f, solidCells_[k].cellOfParticle(),
@@ -181,7 +182,42 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         std::swap(unused, fluid.field("densityRate").values);
         evaluateAcceleration();
     }
+    functions_ = makeFunctionObjects<D>(c, start.name, *this);
     if (log) printHeader(start.name);
+}
+
+template <int D>
+int Simulation<D>::components(const std::string& field, const std::string& where) const {
+    const ParticleSet& fluid = sets_[fluid_];
+    if (!fluid.hasField(field)) {
+        std::vector<std::string> names;
+        for (const auto& f : fluid.fields()) names.push_back(f.name);
+        fail(where + ": the fluid has no field '" + field + "'; did you mean '" + closestMatch(field, names) + "'?");
+    }
+    return fluid.field(field).components;
+}
+
+template <int D>
+bool Simulation<D>::inDomain(const Vec<D>& x) const {
+    return grid_.cellOf(x.data()) >= 0;
+}
+
+template <int D>
+Real Simulation<D>::interpolate(const std::string& name, int component, const Vec<D>& x) const {
+    const ParticleSet& fluid = sets_[fluid_];
+    const long cell = grid_.cellOf(x.data());
+    if (cell < 0) return std::nan("");
+    const Field& field = fluid.field(name);
+    const Real *px = fluid.data("position"), *m = fluid.data("mass"), *rho = fluid.data("density");
+    Real sum = 0, weight = 0;
+    forNeighbourRanges<D>(grid_, fluidCells_.start(), cell, [&](Label begin, Label end) {
+        for (Label j = begin; j < end; ++j) {
+            const Real w = kernelW_((x - Eigen::Map<const Vec<D>>(px + j * D)).norm()) * m[j] / rho[j];
+            sum += w * field.values[j * field.components + component];
+            weight += w;
+        }
+    });
+    return weight > 0 ? sum / weight : std::nan("");
 }
 
 template <int D>
@@ -386,6 +422,7 @@ int Simulation<D>::run() {
     auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(); };
     const long firstStep = step_;
     long nextWriteIndex = static_cast<long>(std::floor(time_ / interval * (1 + 1e-12) + 1e-9)) + 1;
+    for (auto& f : functions_) f->execute(*this);
     while (true) {
         const Real nextWrite = std::min(nextWriteIndex * interval, end);
         Real dt = stableTimeStep();
@@ -398,6 +435,7 @@ int Simulation<D>::run() {
         }
         step(dt);
         if (writeNow) time_ = nextWrite;
+        for (auto& f : functions_) f->execute(*this);
         const bool done = time_ >= end * (1 - 1e-12);
         if (writeNow) {
             write(Case::timeName(time_, control_.timePrecision));

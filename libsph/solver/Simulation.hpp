@@ -20,6 +20,7 @@
 //     written time continues exactly as the uninterrupted run.
 
 #include "case/Case.hpp"
+#include "functionObjects/FunctionObject.hpp"
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 #include "physics/EquationOfState.hpp"
@@ -31,7 +32,7 @@
 namespace sph {
 
 template <int D>
-class Simulation {
+class Simulation : public SimulationState<D> {
 public:
     //- Set up the run; log: print the run's header
     explicit Simulation(const Case& c, bool log = true);
@@ -42,7 +43,10 @@ public:
     //- Advance one step of size dt (public for tests)
     void step(Real dt);
     Real stableTimeStep() const;
-    Real time() const { return time_; }
+    Real time() const override { return time_; }
+    Real interpolate(const std::string& field, int component, const Vec<D>& x) const override;
+    int components(const std::string& field, const std::string& where) const override;
+    bool inDomain(const Vec<D>& x) const override;
     const ParticleSet& fluid() const { return sets_[fluid_]; }
     //- Fluid-fluid and fluid-solid pairs within the support in the last step (each counted
     //  once per fluid particle that sees it)
@@ -74,6 +78,8 @@ private:
     std::function<void(const RatesInput<D>&, Real*, NeighbourList<D>&)> densityRate_;
     std::function<void(const RatesInput<D>&, const NeighbourList<D>&, Real*)> acceleration_;
     NeighbourList<D> neighbours_;
+    std::function<Real(Real)> kernelW_;
+    std::vector<std::unique_ptr<FunctionObject<D>>> functions_;
     void evaluateDensityRate();
     std::function<void(const FluidArrays<D>&, std::size_t solid)> wallPressure_;
     ArtificialViscosity artificial_;

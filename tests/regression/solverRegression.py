@@ -30,9 +30,16 @@ def hydrostatic():
     c.edit("system/sphGenerateDict", "dx", "0.05")
     c.edit("system/controlDict", "endTime", "3")
     c.edit("system/controlDict", "writeInterval", "1")
+    c.edit("system/controlDict", "functions",
+           "[{type: probes, name: bottom, fields: [pressure], points: [[1, 0.1], [1, 0.3], [1, 0.5]], writeInterval: 0.5}]")
     c.run("sphGenerate")
     c.run("sphSolve")
     H, g, rho0 = 0.9, 9.81, 1000.0
+    # the probes function object, written while the solver ran
+    rows = np.loadtxt(os.path.join(c.root, "postProcessing", "bottom", "0", "bottom.dat"))
+    report(failures, f"probes: one row per 0.5 s from 0 to 3 ({len(rows)} rows)", np.allclose(rows[:, 0], np.arange(0, 3.01, 0.5), atol=2e-3))
+    probe_error = np.abs(rows[1:, 1:] / (rho0 * g * (H - np.array([0.1, 0.3, 0.5]))) - 1).max()
+    report(failures, f"probes: pressure within 1% of rho0 g (H - y) ({100 * probe_error:.2f}%)", probe_error < 0.01)
     ys = np.array([0.1, 0.3, 0.5])
     for t, f in c.times()[1:]:
         d = c.read(f)

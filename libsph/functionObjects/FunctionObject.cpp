@@ -1,0 +1,32 @@
+#include "functionObjects/FunctionObject.hpp"
+
+#include "dictionary/Dictionary.hpp"
+#include "functionObjects/Probes.hpp"
+
+#include <set>
+
+namespace sph {
+
+template <int D>
+std::vector<std::unique_ptr<FunctionObject<D>>> makeFunctionObjects(const Case& c, const std::string& startTimeName,
+                                                                    const SimulationState<D>& state) {
+    const Dictionary control = Dictionary::read(c.system("controlDict"), "controlDict");
+    std::vector<std::unique_ptr<FunctionObject<D>>> objects;
+    std::set<std::string> names;
+    for (const Dictionary& entry : control.list("functions")) {
+        if (!names.insert(entry.word("name")).second)
+            entry.error("name", "two function objects are named '" + entry.word("name") + "'");
+        const std::string type = entry.word("type");
+        if (type == "probes") objects.push_back(std::make_unique<Probes<D>>(entry, c, startTimeName, state));
+    }
+    return objects;
+}
+
+template std::vector<std::unique_ptr<FunctionObject<1>>> makeFunctionObjects<1>(const Case&, const std::string&,
+                                                                                const SimulationState<1>&);
+template std::vector<std::unique_ptr<FunctionObject<2>>> makeFunctionObjects<2>(const Case&, const std::string&,
+                                                                                const SimulationState<2>&);
+template std::vector<std::unique_ptr<FunctionObject<3>>> makeFunctionObjects<3>(const Case&, const std::string&,
+                                                                                const SimulationState<3>&);
+
+}  // namespace sph

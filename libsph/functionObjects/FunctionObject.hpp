@@ -1,0 +1,48 @@
+#pragma once
+// Description
+//     Function objects: what a run computes and writes besides the time folders, listed in
+//     system/controlDict `functions:`, each chosen by its `type`. Each writes to
+//     postProcessing/<name>/<startTime>/, so a restarted run opens a new folder instead of
+//     overwriting. Adding one: a class derived from FunctionObject<D> in its own file, and
+//     one line in makeFunctionObject (FunctionObject.cpp).
+
+#include "case/Case.hpp"
+#include "core/Types.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+class Dictionary;
+
+//- What a function object may ask of the running simulation
+template <int D>
+class SimulationState {
+public:
+    virtual ~SimulationState() = default;
+    virtual Real time() const = 0;
+    //- Shepard-normalised kernel interpolation of a fluid field component at x:
+    //  sum_j f_j W_j V_j / sum_j W_j V_j; NaN where no fluid particle is within the support
+    virtual Real interpolate(const std::string& field, int component, const Vec<D>& x) const = 0;
+    //- Components of a fluid field (error naming where, if there is no such field)
+    virtual int components(const std::string& field, const std::string& where) const = 0;
+    //- Whether x lies in the domain the particles may occupy
+    virtual bool inDomain(const Vec<D>& x) const = 0;
+};
+
+template <int D>
+class FunctionObject {
+public:
+    virtual ~FunctionObject() = default;
+    //- Called after every step (and once at the start time)
+    virtual void execute(const SimulationState<D>& state) = 0;
+};
+
+//- The function objects of system/controlDict
+template <int D>
+std::vector<std::unique_ptr<FunctionObject<D>>> makeFunctionObjects(const Case& c, const std::string& startTimeName,
+                                                                    const SimulationState<D>& state);
+
+}  // namespace sph

@@ -1,0 +1,66 @@
+#include "functionObjects/Probes.hpp"
+
+#include "core/Error.hpp"
+#include "dictionary/Dictionary.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+namespace sph {
+
+template <int D>
+Probes<D>::Probes(const Dictionary& dict, const Case& c, const std::string& startTimeName,
+                  const SimulationState<D>& state) {
+    const std::string name = dict.word("name");
+    for (const auto& f : dict.wordList("fields")) {
+        fields_.push_back(f);
+        components_.push_back(state.components(f, dict.where("fields")));
+    }
+    points_ = dict.vectorList<D>("points");
+    for (std::size_t k = 0; k < points_.size(); ++k)
+        if (!state.inDomain(points_[k]))
+            dict.error("points", "point " + std::to_string(k) + " lies outside the domain of the particles");
+    if (dict.has("writeInterval")) interval_ = dict.scalar("writeInterval");
+    const auto folder = c.root() / "postProcessing" / name / startTimeName;
+    std::filesystem::create_directories(folder);
+    const auto file = folder / (name + ".dat");
+    out_.open(file);
+    if (!out_) fail("cannot write " + file.string());
+    out_.precision(10);
+    for (std::size_t k = 0; k < points_.size(); ++k) {
+        out_ << "# Probe " << k << " (";
+        for (int d = 0; d < D; ++d) out_ << (d ? " " : "") << points_[k][d];
+        out_ << ")\n";
+    }
+    out_ << "# Time";
+    const char* axes = "xyz";
+    for (std::size_t k = 0; k < points_.size(); ++k)
+        for (std::size_t f = 0; f < fields_.size(); ++f)
+            for (int comp = 0; comp < components_[f]; ++comp)
+                out_ << "  " << fields_[f] << (components_[f] > 1 ? std::string("_") + axes[comp] : "") << "(" << k
+                     << ")";
+    out_ << "\n";
+}
+
+template <int D>
+void Probes<D>::execute(const SimulationState<D>& state) {
+    const Real t = state.time();
+    if (interval_ > 0) {
+        if (next_ < 0) next_ = std::floor(t / interval_ + 1e-9) * interval_;
+        if (t < next_ - 1e-9 * interval_) return;
+        next_ += interval_;
+        while (next_ <= t) next_ += interval_;
+    }
+    out_ << t;
+    for (const auto& p : points_)
+        for (std::size_t f = 0; f < fields_.size(); ++f)
+            for (int comp = 0; comp < components_[f]; ++comp) out_ << "  " << state.interpolate(fields_[f], comp, p);
+    out_ << "\n";
+    out_.flush();
+}
+
+template class Probes<1>;
+template class Probes<2>;
+template class Probes<3>;
+
+}  // namespace sph
