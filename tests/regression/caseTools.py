@@ -20,12 +20,15 @@ class Case:
         shutil.copytree(os.path.join(srcdir, "tutorials", tutorial), self.root)
 
     def edit(self, dictionary, key, value):
-        """Set a top-level key of a dictionary (added when absent)."""
+        """Set a top-level key of a dictionary (added when absent), replacing its whole value
+        (the key's line and the indented or list lines under it)."""
         path = os.path.join(self.root, dictionary)
         text = open(path).read()
-        line = f"{key}: {value}"
-        pattern = re.compile(rf"^{key}:.*$", re.M)
-        text = pattern.sub(line, text) if pattern.search(text) else text.rstrip("\n") + "\n" + line + "\n"
+        if not text.endswith("\n"):
+            text += "\n"
+        line = f"{key}: {value}\n"
+        pattern = re.compile(rf"^{key}:.*\n(?:[ \t-].*\n|\n)*", re.M)
+        text = pattern.sub(lambda m: line, text) if pattern.search(text) else text + line
         open(path, "w").write(text)
 
     def run(self, app, check=True, **kw):
