@@ -1,6 +1,7 @@
 #include "generation/ParticleGenerator.hpp"
 
 #include "core/Error.hpp"
+#include "core/FormatPoint.hpp"
 #include "generation/HydrostaticPressure.hpp"
 
 #include <sstream>
@@ -9,14 +10,6 @@ namespace sph {
 
 namespace {
 
-template <int D>
-std::string format(const Vec<D>& p) {
-    std::ostringstream s;
-    s << "(";
-    for (int d = 0; d < D; ++d) s << (d ? ", " : "") << p[d];
-    s << ")";
-    return s.str();
-}
 
 template <int D>
 BoundBox<D> grown(BoundBox<D> b, Real by) {
@@ -71,7 +64,7 @@ SetBuilder<D> fillFluid(const GenerationSpec<D>& spec, std::vector<int>& regionO
                 if (b.shape->inside(p)) return;
             if (spec.tank && !spec.tank->shape->inside(p))
                 fail(region.where + ": fluid region '" + region.name + "' reaches outside the tank (" +
-                     spec.tank->where + "): the point " + format<D>(p) + " is in the region but not in the tank");
+                     spec.tank->where + "): the point " + formatPoint<D>(p) + " is in the region but not in the tank");
             fluid.add(p, region.velocity, Vec<D>::Zero());
             regionOf.push_back(static_cast<int>(r));
             ++count;
@@ -106,7 +99,7 @@ SetBuilder<D> buildBody(const GenerationSpec<D>& spec, const BodyShape<D>& body)
         if (d >= 0 || d < -thickness - 1e-9 * spec.dx() || !keptBySymmetry(spec, p)) return;
         if (spec.tank && !spec.tank->shape->inside(p) && !aboveOpenTop(*spec.tank, p))
             fail(body.where + ": body '" + body.name + "' reaches into the tank wall (" + spec.tank->where +
-                 ") at " + format<D>(p));
+                 ") at " + formatPoint<D>(p));
         particles.add(p, Vec<D>::Zero(), body.shape->outwardNormal(p));
     });
     if (particles.position.empty())
@@ -129,7 +122,7 @@ void checkBodiesApart(const GenerationSpec<D>& spec) {
             fine.forEach(box, [&](const Vec<D>& p) {
                 if (A.shape->inside(p) && B.shape->inside(p))
                     fail(B.where + ": body '" + B.name + "' overlaps body '" + A.name + "' (" + A.where + ") at " +
-                         format<D>(p));
+                         formatPoint<D>(p));
             });
         }
 }

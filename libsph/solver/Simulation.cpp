@@ -1,6 +1,7 @@
 #include "solver/Simulation.hpp"
 
 #include "core/Error.hpp"
+#include "core/FormatPoint.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "io/TimeFolder.hpp"
 #include "io/VtpFile.hpp"
@@ -22,14 +23,6 @@ namespace {
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-template <int D>
-std::string format(const Real* p) {
-    std::ostringstream s;
-    s << "(";
-    for (int d = 0; d < D; ++d) s << (d ? ", " : "") << p[d];
-    s << ")";
-    return s.str();
-}
 
 template <class F>
 decltype(auto) withPressureGradient(PressureGradientForm form, F&& f) {
@@ -126,7 +119,7 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         ParticleSet& solid = sets_[solids_[k]];
         const long outside = solidCells_[k].build(grid_, solid.data("position"), solid.size());
         if (outside >= 0)
-            fail(solid.name() + " particle at " + format<D>(solid.data("position") + outside * D) +
+            fail(solid.name() + " particle at " + formatPoint<D>(solid.data("position") + outside * D) +
                  " lies outside the domain: enlarge domain in system/controlDict");
         solid.reorder(solidCells_[k].order());
     }
@@ -246,8 +239,8 @@ void Simulation<D>::sortFluid() {
     if (outside >= 0) {
         std::ostringstream s;
         s << "blow-up at t = " << time_ << " s (step " << step_ << "): fluid particle at "
-          << format<D>(fluid.data("position") + outside * D) << " left the domain [" << format<D>(domain_.min.data())
-          << ", " << format<D>(domain_.max.data()) << "] (domain in system/controlDict)";
+          << formatPoint<D>(fluid.data("position") + outside * D) << " left the domain [" << formatPoint<D>(domain_.min.data())
+          << ", " << formatPoint<D>(domain_.max.data()) << "] (domain in system/controlDict)";
         fail(s.str());
     }
     fluid.reorder(fluidCells_.order());
@@ -395,7 +388,7 @@ void Simulation<D>::checkState() const {
     }
     if (bad < 0) return;
     std::ostringstream s;
-    s << "blow-up at t = " << time_ << " s (step " << step_ << "): fluid particle at " << format<D>(x + bad * D)
+    s << "blow-up at t = " << time_ << " s (step " << step_ << "): fluid particle at " << formatPoint<D>(x + bad * D)
       << " has density " << rho[bad] << " kg/m^3 (limits [" << rhoMin << ", " << rhoMax
       << "], limits.densityRatio in system/controlDict) and speed "
       << Eigen::Map<const Vec<D>>(v + bad * D).norm() << " m/s (limit " << vMax
