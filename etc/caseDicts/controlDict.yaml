@@ -35,8 +35,8 @@ keys:
   CFL:
     type: scalar
     range: "(0, 1]"
-    default: 0.4
-    doc: "acoustic Courant number: dt <= CFL h / (c0 + |v|max). The dam break runs stably up to 0.6 with the front unchanged to 0.01%"
+    default: 0.6
+    doc: "acoustic Courant number: dt <= CFL h / (c0 + |v|max). Checked at 0.25-0.6: the dam-break front is unchanged to 0.02% and the still tank to 0.01%; lower it if a violent impact blows up"
   maxDeltaT:
     type: scalar
     unit: s

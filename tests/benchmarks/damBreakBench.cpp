@@ -3,8 +3,11 @@
 //     spacings): particle-steps per second, pair interactions per second and wall time per
 //     simulated second, for each spacing and thread count. Run by `cmake --build build
 //     --target bench`; a benchmark that prints figures, not a test.
+//     Measured from the developed flow (by default t = 0.3 s, the surge running along the
+//     floor, computed first on all threads): from rest the particles sit on the lattice and
+//     the passes run up to 2x faster than in the moving flow, which would flatter the figures.
 // Usage
-//     damBreakBench [-steps N] [-dx a,b,...] [-threads 1,2]
+//     damBreakBench [-steps N] [-dx a,b,...] [-threads 1,2] [-developTime T]
 
 #include "generation/ParticleGenerator.hpp"
 #include "io/TimeFolder.hpp"
@@ -52,31 +55,41 @@ fs::path makeCase(double dx) {
     return root;
 }
 
+// Run the case from 0 to t on all threads and write that state as the benchmark's start
+void develop(const fs::path& root, double t) {
+    if (t <= 0) return;
+    sph::Simulation<2> run(sph::Case(root), false);
+    while (run.time() < t) run.step(std::min(run.stableTimeStep(), t - run.time() + 1e-12));
+    sph::writeTimeFolder(sph::Case(root), sph::Case::timeName(t), t, run.sets());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     int steps = 400;
+    double developTime = 0.3;
     std::vector<double> spacings{0.01, 0.005}, threads{1, 2};
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string o = argv[i];
         if (o == "-steps") steps = std::atoi(argv[i + 1]);
         else if (o == "-dx") spacings = list(argv[i + 1]);
         else if (o == "-threads") threads = list(argv[i + 1]);
+        else if (o == "-developTime") developTime = std::atof(argv[i + 1]);
         else {
-            std::fprintf(stderr, "usage: damBreakBench [-steps N] [-dx a,b] [-threads 1,2]\n");
+            std::fprintf(stderr, "usage: damBreakBench [-steps N] [-dx a,b] [-threads 1,2] [-developTime T]\n");
             return 1;
         }
     }
     if (!std::getenv("SPH_ETC")) setenv("SPH_ETC", (std::string(SPH_SOURCE_DIR) + "/etc").c_str(), 1);
-    std::printf("2D dam break (tutorials/damBreak), default scheme, %d steps after 20 warm-up steps from t = 0\n\n", steps);
+    std::printf("2D dam break (tutorials/damBreak), default scheme, %d steps from t = %g s\n\n", steps, developTime);
     std::printf("%8s %8s %9s %8s %10s %16s %16s %22s\n", "dx [m]", "fluid", "all", "threads", "wall [s]",
                 "particle-steps/s", "pairs/s", "wall s per simulated s");
     for (const double dx : spacings) {
         const fs::path root = makeCase(dx);
+        develop(root, developTime);
         for (const double t : threads) {
             omp_set_num_threads(static_cast<int>(t));
             sph::Simulation<2> run(sph::Case(root), false);
-            for (int k = 0; k < 20; ++k) run.step(run.stableTimeStep());
             const double t0 = run.time();
             std::size_t pairs = 0;
             const auto start = std::chrono::steady_clock::now();

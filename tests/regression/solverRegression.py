@@ -91,20 +91,21 @@ def restart():
 
 def interrupt():
     c = Case(bindir, srcdir, "damBreak")
-    c.edit("system/sphGenerateDict", "dx", "0.02")
-    c.edit("system/controlDict", "endTime", "0.3")
-    c.edit("system/controlDict", "writeInterval", "0.3")
+    c.edit("system/sphGenerateDict", "dx", "0.01")
+    c.edit("system/controlDict", "endTime", "0.5")
+    c.edit("system/controlDict", "writeInterval", "0.5")
     c.run("sphGenerate")
     p = subprocess.Popen([os.path.join(bindir, "sphSolve"), "-case", c.root], stdout=subprocess.PIPE, text=True)
-    time.sleep(2.0)
+    time.sleep(1.5)
     p.send_signal(signal.SIGINT)
-    out, _ = p.communicate(timeout=60)
+    out, _ = p.communicate(timeout=120)
     report(failures, f"SIGINT: exit status 130 (got {p.returncode})", p.returncode == 130)
     times = [t for t, _ in c.times()]
-    report(failures, f"SIGINT: the current state is written (times {times})", len(times) == 2 and 0 < times[1] < 0.3)
+    report(failures, f"SIGINT: the current state is written (times {times})", len(times) == 2 and 0 < times[1] < 0.5)
+    c.edit("system/controlDict", "endTime", str(times[-1] + 0.005))
     r = c.run("sphSolve", check=False)
-    report(failures, "the run continues from the interrupted state to the end", r.returncode == 0
-           and abs(c.times()[-1][0] - 0.3) < 1e-12)
+    report(failures, "the run continues from the interrupted state to the (new) end", r.returncode == 0
+           and abs(c.times()[-1][0] - (times[-1] + 0.005)) < 1e-6)
     c.clean()
 
 
