@@ -35,6 +35,9 @@ keys:
         keys:
           alpha: {type: scalar, range: "[0, 10]", default: 0.02, doc: linear coefficient}
           beta: {type: scalar, range: "[0, 10]", default: 0, doc: quadratic coefficient}
+      laminar:
+        doc: "Morris et al. 1997 laminar viscosity of a Newtonian fluid, nu from constant/fluidProperties; adds the viscous time-step condition"
+        keys: {}
   densityDiffusion:
     type: select
     default: {type: fourtakas}

@@ -15,6 +15,7 @@
 #include "physics/ArtificialViscosity.hpp"
 #include "physics/ContinuityDensity.hpp"
 #include "physics/DensityDiffusion.hpp"
+#include "physics/LaminarViscosity.hpp"
 #include "physics/PressureGradient.hpp"
 
 #include <cstdint>
@@ -39,9 +40,12 @@ struct RatesInput {
     Vec<D> gravity;
     Vec<D> up;        // unit vector against gravity (height = up . x)
     Real h;
-    bool viscosity;
+    bool viscosity;  // artificial viscosity on
     ArtificialViscosity artificial;
+    LaminarViscosity laminar;  // used by the laminar instantiation of the acceleration pass
 };
+
+enum class ViscosityType { none, artificial, laminar };
 
 //- For fluid particle i call fluidPair(j, rIJ, F, gradW) for each fluid neighbour j != i and
 //  solidPair(solid, j, rIJ, F, gradW) for each solid neighbour, within the kernel support;
@@ -142,8 +146,9 @@ void computeDensityRate(const RatesInput<D>& in, const DensityDiffusion<DT>& dif
 }
 
 //- dv / dt of every fluid particle: pressure gradient + viscosity + gravity, over the
-//  neighbours the density pass recorded
-template <int D, class Kernel, PressureGradientForm PG>
+//  neighbours the density pass recorded. VT laminar uses in.laminar; artificial uses
+//  in.artificial when in.viscosity.
+template <int D, class Kernel, PressureGradientForm PG, ViscosityType VT = ViscosityType::artificial>
 void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, Real* acceleration) {
     const FluidArrays<D>& f = in.fluid;
     const std::size_t C = list.capacity;
@@ -157,10 +162,17 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             const Eigen::Map<const Vec<D>> gradW(list.fluidGradW.data() + (i * C + k) * D);
             const Real rhoJ = f.rho[j];
             Real s = PressureGradient<PG>::factor(pI, rhoI, f.p[j], rhoJ);
-            if (in.viscosity) {
+            if constexpr (VT == ViscosityType::artificial) {
+                if (in.viscosity) {
+                    const Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
+                    s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval(), rIJ,
+                                                       rIJ.squaredNorm(), rhoI, rhoJ);
+                }
+            }
+            if constexpr (VT == ViscosityType::laminar) {
                 const Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
-                s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval(), rIJ,
-                                                   rIJ.squaredNorm(), rhoI, rhoJ);
+                a += in.laminar.template acceleration<D>(f.m[j], rhoI, rhoJ, rIJ, rIJ.squaredNorm(), gradW.eval(),
+                                                         (vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval());
             }
             a -= (f.m[j] * s) * gradW;
         }
@@ -171,10 +183,19 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             const Eigen::Map<const Vec<D>> gradW(list.solidGradW.data() + (i * C + k) * D);
             const Real rhoJ = w.rho[j];
             Real s = PressureGradient<PG>::factor(pI, rhoI, w.p[j], rhoJ);
-            if (in.viscosity && w.viscous) {
-                const Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(w.x + j * D);
-                s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(w.v + j * D)).eval(), rIJ,
-                                                   rIJ.squaredNorm(), rhoI, rhoJ);
+            if constexpr (VT == ViscosityType::artificial) {
+                if (in.viscosity && w.viscous) {
+                    const Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(w.x + j * D);
+                    s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(w.v + j * D)).eval(), rIJ,
+                                                       rIJ.squaredNorm(), rhoI, rhoJ);
+                }
+            }
+            if constexpr (VT == ViscosityType::laminar) {
+                if (w.viscous) {
+                    const Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(w.x + j * D);
+                    a += in.laminar.template acceleration<D>(w.m[j], rhoI, rhoJ, rIJ, rIJ.squaredNorm(), gradW.eval(),
+                                                             (vi - Eigen::Map<const Vec<D>>(w.v + j * D)).eval());
+                }
             }
             a -= (w.m[j] * s) * gradW;
         }

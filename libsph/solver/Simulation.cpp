@@ -53,6 +53,9 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     const Dictionary properties = Dictionary::read(c.constant("fluidProperties"), "fluidProperties");
     eos_ = EquationOfState::fromProperties(properties);
     gravity_ = properties.vector<D>("gravity");
+    nu_ = properties.scalar("nu");
+    if (scheme_.laminar && nu_ <= 0)
+        properties.error("nu", "the laminar viscosity of system/sphSchemes needs a kinematic viscosity nu > 0");
 
     const auto times = c.times();
     if (times.empty()) fail(c.root().string() + ": no time folder to start from: run sphGenerate first");
@@ -151,9 +154,14 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
                 densityRate_ = [diffusion](const RatesInput<D>& in, Real* drho, NeighbourList<D>& list) {
                     computeDensityRate<D, K, DT>(in, diffusion, drho, list);
                 };
-                acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a) {
-                    computeAcceleration<D, K, PG>(in, list, a);
-                };
+                if (scheme_.laminar)
+                    acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a) {
+                        computeAcceleration<D, K, PG, ViscosityType::laminar>(in, list, a);
+                    };
+                else
+                    acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a) {
+                        computeAcceleration<D, K, PG, ViscosityType::artificial>(in, list, a);
+                    };
             });
         });
     });
@@ -221,9 +229,11 @@ void Simulation<D>::printHeader(const std::string& startName) const {
     for (std::size_t s = 0; s < sets_.size(); ++s)
         std::printf("%s%s %zu", s ? ", " : "", sets_[s].name().c_str(), sets_[s].size());
     std::printf("), %d threads\n", omp_get_max_threads());
-    std::printf("Scheme: %s kernel, h = %g m (%g dx), c0 = %g m/s, artificial viscosity alpha %g, "
+    std::printf("Scheme: %s kernel, h = %g m (%g dx), c0 = %g m/s, %s viscosity %g, "
                 "density diffusion %s delta %g\n",
-                scheme_.kernel.c_str(), h_, scheme_.hdx, eos_.c0, scheme_.viscosity ? scheme_.alpha : 0.0,
+                scheme_.kernel.c_str(), h_, scheme_.hdx, eos_.c0,
+                scheme_.laminar ? "laminar, nu" : "artificial, alpha",
+                scheme_.laminar ? nu_ : scheme_.viscosity ? scheme_.alpha : 0.0,
                 scheme_.diffusion == DensityDiffusionType::none ? "none"
                 : scheme_.diffusion == DensityDiffusionType::fourtakas ? "fourtakas" : "molteniColagrossi",
                 scheme_.delta);
@@ -263,7 +273,7 @@ RatesInput<D> Simulation<D>::ratesInput() {
                            fluid.data("pressure"), fluid.data("mass"), fluid.size()};
     RatesInput<D> in{&grid_, &fluidCells_.start(), &fluidCells_.cellOfParticle(), f, {}, gravity_,
                      gravity_.norm() > 0 ? Vec<D>(-gravity_.normalized()) : Vec<D>::Zero(), h_, scheme_.viscosity,
-                     artificial_};
+                     artificial_, LaminarViscosity{nu_, h_}};
     for (std::size_t k = 0; k < solids_.size(); ++k) {
         const ParticleSet& solid = sets_[solids_[k]];
         in.solids.push_back({&solidCells_[k].start(), solid.data("position"), solid.data("velocity"),
@@ -360,6 +370,7 @@ Real Simulation<D>::stableTimeStep() const {
     maxSpeed_ = std::sqrt(v2);
     Real dt = control_.CFL * h_ / (eos_.c0 + std::sqrt(v2));
     if (a2 > 0) dt = std::min(dt, scheme_.forceCoefficient * std::sqrt(h_ / std::sqrt(a2)));
+    if (scheme_.laminar) dt = std::min(dt, scheme_.viscousCoefficient * h_ * h_ / nu_);
     if (control_.maxDeltaT) dt = std::min(dt, *control_.maxDeltaT);
     return dt;
 }

@@ -67,6 +67,7 @@ private:
     SchemeSettings scheme_;
     EquationOfState eos_;
     Vec<D> gravity_;
+    Real nu_ = 0;
     std::vector<ParticleSet> sets_;
     std::size_t fluid_ = 0;
     std::vector<std::size_t> solids_;

@@ -12,7 +12,8 @@ SchemeSettings SchemeSettings::read(const Case& c) {
     s.pressureGradient = d.word("pressureGradient") == "squared" ? PressureGradientForm::squared
                                                                   : PressureGradientForm::symmetric;
     const Dictionary viscosity = d.subDict("viscosity");
-    s.viscosity = viscosity.word("type") != "none";
+    s.viscosity = viscosity.word("type") == "artificial";
+    s.laminar = viscosity.word("type") == "laminar";
     if (s.viscosity) {
         s.alpha = viscosity.scalar("alpha");
         s.beta = viscosity.scalar("beta");

@@ -18,7 +18,8 @@ struct SchemeSettings {
     std::string kernel;
     Real hdx = 1.3;
     PressureGradientForm pressureGradient = PressureGradientForm::symmetric;
-    bool viscosity = true;
+    bool viscosity = true;  // artificial viscosity
+    bool laminar = false;   // laminar (Morris) viscosity instead
     Real alpha = 0.02, beta = 0;
     DensityDiffusionType diffusion = DensityDiffusionType::fourtakas;
     Real delta = 0.1;

@@ -53,13 +53,13 @@ void densityRate(const RatesInput<2>& in, const DensityDiffusion<DT>& diffusion,
 }
 
 //- The acceleration pass over the neighbours a density pass finds
-template <class K, PressureGradientForm PG>
+template <class K, PressureGradientForm PG, ViscosityType VT = ViscosityType::artificial>
 void acceleration(const RatesInput<2>& in, Real* out) {
     NeighbourList<2> list;
     list.resize(in.fluid.n, 128);
     std::vector<Real> unused(in.fluid.n);
     computeDensityRate<2, K, DensityDiffusionType::none>(in, {}, unused.data(), list);
-    computeAcceleration<2, K, PG>(in, list, out);
+    computeAcceleration<2, K, PG, VT>(in, list, out);
 }
 
 }  // namespace sph::test

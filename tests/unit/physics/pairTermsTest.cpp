@@ -137,3 +137,28 @@ TEST(artificialViscosity, actsOnApproachingPairsOnly) {
     test::acceleration<CubicSpline, PressureGradientForm::symmetric>(in, a.data());
     for (Real v : a) EXPECT_EQ(v, 0.0);
 }
+
+TEST(laminarViscosity, quadraticVelocityGivesNuLaplacian) {
+    LatticeFluid L(40, 0.01, 1.3, CubicSpline::support);
+    const Real c = 3, nu = 1e-3;  // u = c y^2: nu Laplacian(u) = 2 c nu
+    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.vec<2>("velocity", i) = Vec<2>(c * L.x(i).y() * L.x(i).y(), 0);
+    RatesInput<2> in = L.input();
+    in.laminar = LaminarViscosity{nu, L.h};
+    std::vector<Real> a(2 * L.set.size());
+    test::acceleration<CubicSpline, PressureGradientForm::symmetric, ViscosityType::laminar>(in, a.data());
+    // the lattice's moment of the Morris operator, 1 for an exact Laplacian
+    Real moment = 0;
+    for (int i = -4; i <= 4; ++i)
+        for (int j = -4; j <= 4; ++j) {
+            const Real r = std::hypot(i, j) * L.dx, dy = j * L.dx;
+            if (r == 0) continue;
+            const Real F = CubicSpline::dWdr<2>(r, L.h) / r;
+            moment += L.dx * L.dx * -F * dy * dy * r * r / (r * r + 0.01 * L.h * L.h);
+        }
+    EXPECT_NEAR(moment, 1.0, 0.03);
+    for (std::size_t i = 0; i < L.set.size(); ++i)
+        if (L.interior(i, 2)) {
+            EXPECT_NEAR(a[2 * i], 2 * c * nu * moment, 1e-9 * 2 * c * nu);
+            EXPECT_NEAR(a[2 * i + 1], 0, 1e-12);
+        }
+}
