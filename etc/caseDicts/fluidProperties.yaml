@@ -33,6 +33,11 @@ keys:
     range: "[0, inf)"
     default: 0
     doc: kinematic viscosity (used by the laminar viscosity models)
+  bodyForce:
+    type: vector
+    unit: m/s^2
+    optional: true
+    doc: "a driving acceleration added to gravity in the momentum equation but not in the hydrostatic initial state (e.g. the pressure gradient of a periodic channel flow); absent - none"
   gravity:
     type: vector
     unit: m/s^2

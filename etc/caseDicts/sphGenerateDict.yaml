@@ -91,6 +91,13 @@ keys:
           unit: m
           optional: true
           doc: point the body's motion refers to (absent - the centroid of the shape)
+  periodic:
+    type: wordList
+    default: []
+    doc: >-
+      axes (x, y, z) along which the case is periodic over the tank's extent: no walls across
+      them, the extent must be a whole number of dx, and the solver wraps particles and the
+      neighbour search there
   symmetryPlane:
     type: dict
     optional: true

@@ -8,7 +8,11 @@
 //     and its density from the equation of state, rho_w = rho(p_w). A wall particle with no
 //     fluid in its support takes p = backgroundPressure, rho = rho0. In the force pass the
 //     walls then act on the fluid through the same pressure-gradient term as fluid
-//     neighbours; the viscous term sees the wall's velocity (no-slip) or is off (free-slip).
+//     neighbours. For no-slip the viscous terms see the extrapolated velocity
+//       v_w = 2 v_wall - sum_f v_f W_wf / sum_f W_wf,
+//     which mirrors the fluid's velocity about the wall (Adami et al., eq. 22); without it a
+//     channel flow's wall sits half a layer too far out (Poiseuille 5.5% too fast at 40
+//     particles across). Free-slip switches the viscous terms with walls off.
 
 #include "core/Types.hpp"
 #include "kernels/Kernels.hpp"
@@ -25,8 +29,9 @@ struct FluidArrays {
 
 template <int D>
 struct SolidArrays {
-    const Real* x;
+    const Real *x, *v;
     Real *rho, *p;
+    Real* viscousVelocity;  // out: the velocity the viscous terms see (D per particle)
     std::size_t n;
     Vec<D> acceleration = Vec<D>::Zero();  // of the solid (moving bodies)
 };
@@ -42,24 +47,30 @@ void extrapolateWallPressure(const CellGrid<D>& grid, const std::vector<Label>& 
     for (std::size_t w = 0; w < wall.n; ++w) {
         const Eigen::Map<const Vec<D>> xw(wall.x + w * D);
         Real sumW = 0, sumPW = 0;
-        Vec<D> sumRhoRW = Vec<D>::Zero();
+        Vec<D> sumRhoRW = Vec<D>::Zero(), sumVW = Vec<D>::Zero();
         forNeighbourRanges<D>(grid, fluidStart, wallCells[w], [&](Label begin, Label end) {
             for (Label f = begin; f < end; ++f) {
-                const Vec<D> r = xw - Eigen::Map<const Vec<D>>(fluid.x + f * D);
+                Vec<D> r = xw - Eigen::Map<const Vec<D>>(fluid.x + f * D);
+                grid.minimumImage(r);
                 const Real r2 = r.squaredNorm();
                 if (r2 >= support2) continue;
                 const Real W = kernel.W(std::sqrt(r2));
                 sumW += W;
                 sumPW += fluid.p[f] * W;
                 sumRhoRW += (fluid.rho[f] * W) * r;
+                sumVW += W * Eigen::Map<const Vec<D>>(fluid.v + f * D);
             }
         });
+        const Eigen::Map<const Vec<D>> vw(wall.v + w * D);
+        Eigen::Map<Vec<D>> viscous(wall.viscousVelocity + w * D);
         if (sumW > 0) {
             wall.p[w] = (sumPW + g.dot(sumRhoRW)) / sumW;
             wall.rho[w] = eos.density(wall.p[w]);
+            viscous = 2 * vw - sumVW / sumW;
         } else {
             wall.p[w] = eos.backgroundPressure;
             wall.rho[w] = eos.rho0;
+            viscous = vw;
         }
     }
 }

@@ -67,6 +67,20 @@ GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
         const Dictionary tank = dict.subDict("tank");
         spec.tank = Tank<D>{readShape<D>(tank, "shape", dx), tank.boolean("openTop"), tank.where()};
     }
+    for (const std::string& axisName : dict.wordList("periodic")) {
+        const int axis = axisName.size() == 1 ? axisName[0] - 'x' : -1;
+        if (axis < 0 || axis >= D)
+            dict.error("periodic", "'" + axisName + "' is not an axis of a " + std::to_string(D) + "D case (x, y, z)");
+        if (!spec.tank) dict.error("periodic", "a periodic axis needs the tank, whose extent is the period");
+        const auto b = spec.tank->shape->bounds();
+        const Real cells = (b.max[axis] - b.min[axis]) / dx;
+        if (std::fabs(cells - std::round(cells)) > 1e-9)
+            dict.error("periodic", "the tank's extent along " + axisName + " must be a whole number of dx");
+        if (spec.symmetry && spec.symmetry->axis == axis)
+            dict.error("periodic", "an axis cannot be both periodic and normal to the symmetry plane");
+        spec.periodic[axis] = true;
+        if (!dict.has("latticeOrigin")) spec.lattice.origin[axis] = b.min[axis];
+    }
     for (const Dictionary& region : dict.list("fluid")) {
         FluidRegion<D> r;
         r.name = region.word("name");

@@ -9,6 +9,7 @@
 #include "geometry/Shape.hpp"
 #include "physics/EquationOfState.hpp"
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,6 +56,7 @@ struct GenerationSpec {
     std::vector<FluidRegion<D>> fluid;
     std::vector<BodyShape<D>> bodies;
     std::optional<SymmetryPlane> symmetry;
+    std::array<bool, D> periodic{};  // periodic axes, over the tank's extent
     EquationOfState eos;
     Vec<D> gravity = Vec<D>::Zero();
 

@@ -85,6 +85,9 @@ SetBuilder<D> buildWalls(const GenerationSpec<D>& spec) {
     spec.lattice.forEach(grown(tank.shape->bounds(), thickness), [&](const Vec<D>& p) {
         const Real d = tank.shape->signedDistance(p);
         if (d < 0 || d > thickness + 1e-9 * spec.dx() || aboveOpenTop(tank, p) || !keptBySymmetry(spec, p)) return;
+        const auto bounds = tank.shape->bounds();
+        for (int a = 0; a < D; ++a)  // no wall across a periodic axis
+            if (spec.periodic[a] && (p[a] < bounds.min[a] || p[a] > bounds.max[a])) return;
         walls.add(p, Vec<D>::Zero(), -tank.shape->outwardNormal(p));
     });
     return walls;
@@ -148,6 +151,19 @@ std::vector<ParticleSet> generateParticles(const GenerationSpec<D>& spec) {
     }
     setInitialPressure(spec, regionOf, sets);
     for (auto& set : sets) set.attributes()["particleSpacing"] = {spec.dx()};
+    std::vector<Real> axes, lo, hi;
+    for (int a = 0; a < D; ++a)
+        if (spec.periodic[a]) {
+            axes.push_back(a);
+            lo.push_back(spec.tank->shape->bounds().min[a]);
+            hi.push_back(spec.tank->shape->bounds().max[a]);
+        }
+    if (!axes.empty())
+        for (auto& set : sets) {
+            set.attributes()["periodicAxes"] = axes;
+            set.attributes()["periodMin"] = lo;
+            set.attributes()["periodMax"] = hi;
+        }
     return sets;
 }
 

@@ -7,13 +7,24 @@
 namespace sph {
 
 template <int D>
-CellGrid<D> CellGrid<D>::cover(const BoundBox<D>& domain, Real cellSize, long reach) {
+CellGrid<D> CellGrid<D>::cover(const BoundBox<D>& domain, Real cellSize, long reach, std::array<bool, D> periodicAxes) {
     CellGrid g;
     g.origin = domain.min;
-    g.size = cellSize;
     g.reach = reach;
+    g.periodic = periodicAxes;
     for (int d = 0; d < D; ++d) {
-        g.n[d] = std::max<long>(1, static_cast<long>(std::ceil((domain.max[d] - domain.min[d]) / cellSize)));
+        g.length[d] = domain.max[d] - domain.min[d];
+        if (periodicAxes[d]) {
+            g.anyPeriodic = true;
+            g.n[d] = static_cast<long>(std::floor(g.length[d] / cellSize * (1 + 1e-12)));
+            if (g.n[d] < 2 * reach + 1)
+                fail("a periodic length of " + std::to_string(g.length[d]) + " m is shorter than " +
+                     std::to_string((2 * reach + 1) * cellSize) + " m, the neighbour search across the period");
+            g.size[d] = g.length[d] / static_cast<Real>(g.n[d]);
+        } else {
+            g.n[d] = std::max<long>(1, static_cast<long>(std::ceil(g.length[d] / cellSize)));
+            g.size[d] = cellSize;
+        }
     }
     if (static_cast<double>(g.count()) > 5e8) fail("the domain holds more than 5e8 neighbour cells: is it far too large?");
     return g;

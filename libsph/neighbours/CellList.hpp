@@ -20,12 +20,29 @@ namespace sph {
 template <int D>
 struct CellGrid {
     Vec<D> origin;
-    Real size = 1;
+    Vec<D> size = Vec<D>::Ones();   // cell size along each axis
+    Vec<D> length = Vec<D>::Zero(); // domain length (the period along periodic axes)
     std::array<long, D> n{};
+    std::array<bool, D> periodic{};
+    bool anyPeriodic = false;
     long reach = 1;  // cells searched on each side: ceil(search radius / size)
 
-    //- Cells of at least cellSize covering the domain, searched to reach cells on each side
-    static CellGrid cover(const BoundBox<D>& domain, Real cellSize, long reach = 1);
+    //- Cells of at least cellSize covering the domain, searched to reach cells on each side;
+    //  along a periodic axis the domain's length is divided into whole cells and wraps
+    static CellGrid cover(const BoundBox<D>& domain, Real cellSize, long reach = 1,
+                          std::array<bool, D> periodicAxes = {});
+
+    //- The nearest periodic image of a separation vector
+    void minimumImage(Vec<D>& r) const {
+        if (!anyPeriodic) return;
+        for (int d = 0; d < D; ++d)
+            if (periodic[d]) r[d] -= length[d] * std::round(r[d] / length[d]);
+    }
+    //- A position brought back into the domain along the periodic axes
+    void wrap(Real* x) const {
+        for (int d = 0; d < D; ++d)
+            if (periodic[d]) x[d] -= length[d] * std::floor((x[d] - origin[d]) / length[d]);
+    }
     long count() const {
         long c = 1;
         for (int d = 0; d < D; ++d) c *= n[d];
@@ -35,7 +52,7 @@ struct CellGrid {
     long cellOf(const Real* p) const {
         long index = 0, stride = 1;
         for (int d = 0; d < D; ++d) {
-            const long k = static_cast<long>(std::floor((p[d] - origin[d]) / size));
+            const long k = static_cast<long>(std::floor((p[d] - origin[d]) / size[d]));
             if (k < 0 || k >= n[d]) return -1;
             index += k * stride;
             stride *= n[d];
@@ -67,25 +84,53 @@ private:
     std::vector<Label> order_, start_;
 };
 
-//- Call f(begin, end) for the contiguous index ranges of the (2 reach + 1)^D cells around cell
+//- Call f(begin, end) for the contiguous index ranges of the (2 reach + 1)^D cells around cell;
+//  periodic axes wrap (a row that wraps is split in two ranges)
 template <int D, class F>
 inline void forNeighbourRanges(const CellGrid<D>& grid, const std::vector<Label>& start, long cell, F&& f) {
     const auto k = grid.coordinates(cell);
     const long r = grid.reach;
-    const long x0 = std::max<long>(k[0] - r, 0), x1 = std::min<long>(k[0] + r, grid.n[0] - 1);
-    if constexpr (D == 1) {
-        f(start[x0], start[x1 + 1]);
-    } else if constexpr (D == 2) {
-        for (long y = std::max<long>(k[1] - r, 0); y <= std::min<long>(k[1] + r, grid.n[1] - 1); ++y) {
-            const long row = y * grid.n[0];
-            f(start[row + x0], start[row + x1 + 1]);
+    if (!grid.anyPeriodic) {  // the common case, without the wrapping logic
+        const long x0 = std::max<long>(k[0] - r, 0), x1 = std::min<long>(k[0] + r, grid.n[0] - 1);
+        if constexpr (D == 1) {
+            f(start[x0], start[x1 + 1]);
+        } else if constexpr (D == 2) {
+            for (long y = std::max<long>(k[1] - r, 0); y <= std::min<long>(k[1] + r, grid.n[1] - 1); ++y)
+                f(start[y * grid.n[0] + x0], start[y * grid.n[0] + x1 + 1]);
+        } else {
+            for (long z = std::max<long>(k[2] - r, 0); z <= std::min<long>(k[2] + r, grid.n[2] - 1); ++z)
+                for (long y = std::max<long>(k[1] - r, 0); y <= std::min<long>(k[1] + r, grid.n[1] - 1); ++y) {
+                    const long base = (z * grid.n[1] + y) * grid.n[0];
+                    f(start[base + x0], start[base + x1 + 1]);
+                }
         }
+        return;
+    }
+    auto row = [&](long base) {
+        const long lo = k[0] - r, hi = k[0] + r, nx = grid.n[0];
+        if (!grid.periodic[0] || (lo >= 0 && hi < nx)) {
+            f(start[base + std::max<long>(lo, 0)], start[base + std::min<long>(hi, nx - 1) + 1]);
+        } else if (lo < 0) {
+            f(start[base + lo + nx], start[base + nx]);
+            f(start[base], start[base + hi + 1]);
+        } else {
+            f(start[base + lo], start[base + nx]);
+            f(start[base], start[base + hi - nx + 1]);
+        }
+    };
+    // the cells along axis d around k[d]: wrapped where periodic, clipped otherwise
+    auto forEachAlong = [&](int d, auto&& g) {
+        for (long c = k[d] - r; c <= k[d] + r; ++c) {
+            if (grid.periodic[d]) g((c + grid.n[d]) % grid.n[d]);
+            else if (c >= 0 && c < grid.n[d]) g(c);
+        }
+    };
+    if constexpr (D == 1) {
+        row(0);
+    } else if constexpr (D == 2) {
+        forEachAlong(1, [&](long y) { row(y * grid.n[0]); });
     } else {
-        for (long z = std::max<long>(k[2] - r, 0); z <= std::min<long>(k[2] + r, grid.n[2] - 1); ++z)
-            for (long y = std::max<long>(k[1] - r, 0); y <= std::min<long>(k[1] + r, grid.n[1] - 1); ++y) {
-                const long row = (z * grid.n[1] + y) * grid.n[0];
-                f(start[row + x0], start[row + x1 + 1]);
-            }
+        forEachAlong(2, [&](long z) { forEachAlong(1, [&](long y) { row((z * grid.n[1] + y) * grid.n[0]); }); });
     }
 }
 

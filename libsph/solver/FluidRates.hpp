@@ -27,7 +27,8 @@ template <int D>
 struct SolidNeighbours {
     const std::vector<Label>* start;
     const Real *x, *v, *rho, *p, *m;
-    bool viscous;  // no-slip: the viscous term sees the solid's velocity
+    const Real* viscousVelocity;  // what the viscous terms see (the no-slip extrapolation)
+    bool viscous;                 // no-slip: viscous terms with this solid on
 };
 
 template <int D>
@@ -81,7 +82,8 @@ inline void forEachNeighbour(const RatesInput<D>& in, std::size_t i, FluidPair&&
     const long cell = (*in.fluidCells)[i];
     forNeighbourRanges<D>(*in.grid, *in.fluidStart, cell, [&](Label begin, Label end) {
         for (Label j = begin; j < end; ++j) {
-            const Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
+            Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
+            in.grid->minimumImage(rIJ);
             const Real r2 = rIJ.squaredNorm();
             if (r2 >= support2 || static_cast<std::size_t>(j) == i) continue;
             const Real F = kernel.gradientFactor(std::sqrt(r2));
@@ -91,7 +93,8 @@ inline void forEachNeighbour(const RatesInput<D>& in, std::size_t i, FluidPair&&
     for (const SolidNeighbours<D>& w : in.solids)
         forNeighbourRanges<D>(*in.grid, *w.start, cell, [&](Label begin, Label end) {
             for (Label j = begin; j < end; ++j) {
-                const Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(w.x + j * D);
+                Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(w.x + j * D);
+            in.grid->minimumImage(rIJ);
                 const Real r2 = rIJ.squaredNorm();
                 if (r2 >= support2) continue;
                 const Real F = kernel.gradientFactor(std::sqrt(r2));
@@ -164,13 +167,15 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             Real s = PressureGradient<PG>::factor(pI, rhoI, f.p[j], rhoJ);
             if constexpr (VT == ViscosityType::artificial) {
                 if (in.viscosity) {
-                    const Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
+                    Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
+            in.grid->minimumImage(rIJ);
                     s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval(), rIJ,
                                                        rIJ.squaredNorm(), rhoI, rhoJ);
                 }
             }
             if constexpr (VT == ViscosityType::laminar) {
-                const Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
+                Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
+            in.grid->minimumImage(rIJ);
                 a += in.laminar.template acceleration<D>(f.m[j], rhoI, rhoJ, rIJ, rIJ.squaredNorm(), gradW.eval(),
                                                          (vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval());
             }
@@ -185,16 +190,18 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             Real s = PressureGradient<PG>::factor(pI, rhoI, w.p[j], rhoJ);
             if constexpr (VT == ViscosityType::artificial) {
                 if (in.viscosity && w.viscous) {
-                    const Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(w.x + j * D);
-                    s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(w.v + j * D)).eval(), rIJ,
+                    Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(w.x + j * D);
+            in.grid->minimumImage(rIJ);
+                    s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(w.viscousVelocity + j * D)).eval(), rIJ,
                                                        rIJ.squaredNorm(), rhoI, rhoJ);
                 }
             }
             if constexpr (VT == ViscosityType::laminar) {
                 if (w.viscous) {
-                    const Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(w.x + j * D);
+                    Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(w.x + j * D);
+            in.grid->minimumImage(rIJ);
                     a += in.laminar.template acceleration<D>(w.m[j], rhoI, rhoJ, rIJ, rIJ.squaredNorm(), gradW.eval(),
-                                                             (vi - Eigen::Map<const Vec<D>>(w.v + j * D)).eval());
+                                                             (vi - Eigen::Map<const Vec<D>>(w.viscousVelocity + j * D)).eval());
                 }
             }
             a -= (w.m[j] * s) * gradW;

@@ -53,6 +53,7 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     const Dictionary properties = Dictionary::read(c.constant("fluidProperties"), "fluidProperties");
     eos_ = EquationOfState::fromProperties(properties);
     gravity_ = properties.vector<D>("gravity");
+    if (properties.has("bodyForce")) bodyForce_ = properties.vector<D>("bodyForce");
     nu_ = properties.scalar("nu");
     if (scheme_.laminar && nu_ <= 0)
         properties.error("nu", "the laminar viscosity of system/sphSchemes needs a kinematic viscosity nu > 0");
@@ -112,11 +113,22 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         domain_.min -= margin;
         domain_.max += margin;
     }
+    // periodic axes (from sphGenerate): the domain spans exactly the period there
+    std::array<bool, D> periodic{};
+    if (attributes.count("periodicAxes")) {
+        const auto& axes = attributes["periodicAxes"];
+        for (std::size_t k = 0; k < axes.size(); ++k) {
+            const int a = static_cast<int>(axes[k]);
+            periodic[a] = true;
+            domain_.min[a] = attributes["periodMin"][k];
+            domain_.max[a] = attributes["periodMax"][k];
+        }
+    }
     attributes["domainMin"] = std::vector<Real>(domain_.min.data(), domain_.min.data() + D);
     attributes["domainMax"] = std::vector<Real>(domain_.max.data(), domain_.max.data() + D);
 
     const Real support = kernelSupport(scheme_.kernel) * h_;
-    grid_ = CellGrid<D>::cover(domain_, 0.5 * support, 2);
+    grid_ = CellGrid<D>::cover(domain_, 0.5 * support, 2, periodic);
     solidCells_.resize(solids_.size());
     for (std::size_t k = 0; k < solids_.size(); ++k) {
         ParticleSet& solid = sets_[solids_[k]];
@@ -125,6 +137,7 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
             fail(solid.name() + " particle at " + formatPoint<D>(solid.data("position") + outside * D) +
                  " lies outside the domain: enlarge domain in system/controlDict");
         solid.reorder(solidCells_[k].order());
+        viscousVelocity_.emplace_back(solid.size() * D, Real(0));
     }
 
     artificial_ = ArtificialViscosity{scheme_.alpha, scheme_.beta, eos_.c0, h_};
@@ -136,9 +149,10 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         wallPressure_ = [this](const FluidArrays<D>& f, std::size_t k) {
             ParticleSet& solid = sets_[solids_[k]];
             extrapolateWallPressure<D, K>(grid_, fluidCells_.start(), f, solidCells_[k].cellOfParticle(),
-                                          SolidArrays<D>{solid.data("position"), solid.data("density"),
-                                                         solid.data("pressure"), solid.size(), Vec<D>::Zero()},
-                                          gravity_, h_, eos_);
+                                          SolidArrays<D>{solid.data("position"), solid.data("velocity"),
+                                                         solid.data("density"), solid.data("pressure"),
+                                                         viscousVelocity_[k].data(), solid.size(), Vec<D>::Zero()},
+                                          Vec<D>(gravity_ + bodyForce_), h_, eos_);
         };
         withPressureGradient(scheme_.pressureGradient, [&](auto pg) {
             constexpr PressureGradientForm PG = decltype(pg)::value;
@@ -213,7 +227,9 @@ Real Simulation<D>::interpolate(const std::string& name, int component, const Ve
     Real sum = 0, weight = 0;
     forNeighbourRanges<D>(grid_, fluidCells_.start(), cell, [&](Label begin, Label end) {
         for (Label j = begin; j < end; ++j) {
-            const Real w = kernelW_((x - Eigen::Map<const Vec<D>>(px + j * D)).norm()) * m[j] / rho[j];
+            Vec<D> r = x - Eigen::Map<const Vec<D>>(px + j * D);
+            grid_.minimumImage(r);
+            const Real w = kernelW_(r.norm()) * m[j] / rho[j];
             sum += w * field.values[j * field.components + component];
             weight += w;
         }
@@ -271,13 +287,14 @@ RatesInput<D> Simulation<D>::ratesInput() {
     ParticleSet& fluid = sets_[fluid_];
     const FluidArrays<D> f{fluid.data("position"), fluid.data("velocity"), fluid.data("density"),
                            fluid.data("pressure"), fluid.data("mass"), fluid.size()};
-    RatesInput<D> in{&grid_, &fluidCells_.start(), &fluidCells_.cellOfParticle(), f, {}, gravity_,
+    RatesInput<D> in{&grid_, &fluidCells_.start(), &fluidCells_.cellOfParticle(), f, {}, Vec<D>(gravity_ + bodyForce_),
                      gravity_.norm() > 0 ? Vec<D>(-gravity_.normalized()) : Vec<D>::Zero(), h_, scheme_.viscosity,
                      artificial_, LaminarViscosity{nu_, h_}};
     for (std::size_t k = 0; k < solids_.size(); ++k) {
         const ParticleSet& solid = sets_[solids_[k]];
         in.solids.push_back({&solidCells_[k].start(), solid.data("position"), solid.data("velocity"),
-                             solid.data("density"), solid.data("pressure"), solid.data("mass"), scheme_.noSlip});
+                             solid.data("density"), solid.data("pressure"), solid.data("mass"),
+                             viscousVelocity_[k].data(), scheme_.noSlip});
     }
     return in;
 }
@@ -314,11 +331,13 @@ void Simulation<D>::step(Real dt) {
         Real *x = fluid.data("position"), *v = fluid.data("velocity");
         const Real* a = fluid.data("acceleration");
 #pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t i = 0; i < n; ++i) {
             for (int d = 0; d < D; ++d) {
                 v[i * D + d] += half * a[i * D + d];
                 x[i * D + d] += dt * v[i * D + d];
             }
+            grid_.wrap(x + i * D);
+        }
     }
     double t1 = now();
     sortFluid();

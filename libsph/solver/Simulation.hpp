@@ -66,7 +66,7 @@ private:
     RunControl control_;
     SchemeSettings scheme_;
     EquationOfState eos_;
-    Vec<D> gravity_;
+    Vec<D> gravity_, bodyForce_ = Vec<D>::Zero();
     Real nu_ = 0;
     std::vector<ParticleSet> sets_;
     std::size_t fluid_ = 0;
@@ -76,6 +76,7 @@ private:
     CellGrid<D> grid_;
     CellList<D> fluidCells_;
     std::vector<CellList<D>> solidCells_;
+    std::vector<std::vector<Real>> viscousVelocity_;  // per solid set, see AdamiWall.hpp
     std::function<void(const RatesInput<D>&, Real*, NeighbourList<D>&)> densityRate_;
     std::function<void(const RatesInput<D>&, const NeighbourList<D>&, Real*)> acceleration_;
     NeighbourList<D> neighbours_;

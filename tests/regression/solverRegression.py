@@ -8,6 +8,8 @@
   restart      a run restarted from a written time reproduces the next written state exactly
   interrupt    SIGINT writes the current state, exits 130, and the run continues from it
   blowUp       a violated limit stops the run with a message, exit 1, earlier states kept
+  poiseuille   start-up of a periodic channel flow (poiseuilleFlow, 20 particles across, to
+               0.3 s): velocity within 1% of u_max of the series solution at every write
 Usage: solverRegression.py <bin dir> <source dir> <test>
 """
 import os
@@ -126,7 +128,26 @@ def blow_up():
     c.clean()
 
 
-{"hydrostatic": hydrostatic, "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
+def poiseuille():
+    c = Case(bindir, srcdir, "poiseuilleFlow")
+    c.edit("system/sphGenerateDict", "dx", "5.0e-5")
+    c.edit("system/controlDict", "endTime", "0.3")
+    c.edit("system/controlDict", "writeInterval", "0.1")
+    c.run("sphGenerate")
+    c.run("sphSolve")
+    out = subprocess.run(["/usr/bin/python3", os.path.join(c.root, "poiseuille.py"), c.root, "--no-plot"],
+                         capture_output=True, text=True, check=True).stdout
+    errors = [float(line.split("=")[-1].strip().rstrip("%")) for line in out.splitlines() if "largest" in line]
+    report(failures, f"three written times ({len(errors)})", len(errors) == 3)
+    report(failures, f"velocity within 1% of u_max of the series solution (largest {max(errors):.2f}%)",
+           max(errors) < 1.0)
+    x = c.read(c.times()[-1][1])["x"]
+    report(failures, "particles stay in the period [0, 4e-4) and between the plates",
+           (x[:, 0] >= 0).all() and (x[:, 0] < 4e-4).all() and (x[:, 1] > 0).all() and (x[:, 1] < 1e-3).all())
+    c.clean()
+
+
+{"poiseuille": poiseuille, "hydrostatic": hydrostatic, "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up}[which]()
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)

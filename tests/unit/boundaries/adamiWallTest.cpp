@@ -20,6 +20,7 @@ TEST(adamiWall, extrapolatesTheHydrostaticPressure) {
     const std::size_t n = x.size() / 2;
     rho.assign(n, 0);
     p.assign(n, 0);
+    std::vector<Real> wallVelocity(2 * n, 0), viscous(2 * n, 0);
     CellList<2> wallCells;
     ASSERT_EQ(wallCells.build(L.grid, x.data(), n), -1);
     std::vector<Real> sorted(x.size());
@@ -30,7 +31,8 @@ TEST(adamiWall, extrapolatesTheHydrostaticPressure) {
     eos.c0 = 20;
     const FluidArrays<2> fluid = L.input().fluid;
     auto extrapolate = [&](Real wallAcceleration) {
-        SolidArrays<2> wall{sorted.data(), rho.data(), p.data(), n, Vec<2>(0, wallAcceleration)};
+        SolidArrays<2> wall{sorted.data(), wallVelocity.data(), rho.data(), p.data(), viscous.data(), n,
+                            Vec<2>(0, wallAcceleration)};
         extrapolateWallPressure<2, CubicSpline>(L.grid, L.cells.start(), fluid, wallCells.cellOfParticle(), wall,
                                                 Vec<2>(0, -g), L.h, eos);
         return p;
@@ -53,4 +55,13 @@ TEST(adamiWall, extrapolatesTheHydrostaticPressure) {
     EXPECT_EQ(checked, 2 * 30);
     extrapolate(0);
     for (std::size_t k = 0; k < n; ++k) EXPECT_NEAR(eos.pressure(rho[k]), p[k], 1e-6 * L.rho0 * g * H);
+    // no-slip: a fluid sliding at (1, 0) over a wall at rest is mirrored to (-1, 0) for the
+    // viscous terms; a wall particle out of the fluid's reach keeps the wall's velocity
+    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.vec<2>("velocity", i) = Vec<2>(1, 0);
+    extrapolate(0);
+    for (std::size_t k = 0; k < n; ++k) {
+        const bool reached = sorted[2 * k + 1] > -0.02;
+        EXPECT_NEAR(viscous[2 * k], reached ? -1.0 : 0.0, 1e-12);
+        EXPECT_NEAR(viscous[2 * k + 1], 0.0, 1e-12);
+    }
 }

@@ -226,3 +226,20 @@ TEST(generator, emptyRegionAndDuplicateBodyAreErrors) {
                                 "  - {name: a, shape: {type: circle, centre: [5, 3], radius: 0.3}}\n"));
     EXPECT_THAT(errorOf(twice), HasSubstr("'bodies[1].name': a body named 'a' is already defined"));
 }
+
+TEST(generator, periodicAxisHasNoWallsAcrossIt) {
+    const TempCase c(case2D("dx: 0.1\ntank:\n  shape: {type: box, min: [0, 0], max: [2, 1]}\n  openTop: false\n"
+                            "periodic: [x]\nfluid:\n  - shape: {type: box, min: [0, 0], max: [2, 1]}\n", "[0, 0]"));
+    const auto sets = generate(c);
+    const ParticleSet& walls = set(sets, "walls");
+    EXPECT_EQ(walls.size(), 2u * 3u * 20u);  // three layers below and above, none left or right
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+        EXPECT_GT(walls.vec<2>("position", i).x(), 0.0);
+        EXPECT_LT(walls.vec<2>("position", i).x(), 2.0);
+    }
+    EXPECT_EQ(set(sets, "fluid").attributes().at("periodicAxes"), std::vector<Real>{0});
+    EXPECT_EQ(set(sets, "fluid").attributes().at("periodMax"), std::vector<Real>{2});
+    const TempCase odd(case2D("dx: 0.3\ntank:\n  shape: {type: box, min: [0, 0], max: [2, 1]}\n"
+                              "periodic: [x]\nfluid:\n  - shape: {type: box, min: [0, 0], max: [2, 1]}\n", "[0, 0]"));
+    EXPECT_THAT(errorOf(odd), HasSubstr("'periodic': the tank's extent along x must be a whole number of dx"));
+}

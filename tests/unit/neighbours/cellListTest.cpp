@@ -13,7 +13,7 @@ using namespace sph;
 namespace {
 
 template <int D>
-void compareWithBruteForce() {
+void compareWithBruteForce(bool periodic = false) {
     std::mt19937 rng(42);
     std::uniform_real_distribution<Real> u(0, 1);
     const std::size_t n = 600;
@@ -21,7 +21,9 @@ void compareWithBruteForce() {
     std::vector<Real> x(n * D);
     for (auto& v : x) v = u(rng);
     BoundBox<D> box{Vec<D>::Zero(), Vec<D>::Ones()};
-    const auto grid = CellGrid<D>::cover(box, radius);
+    std::array<bool, D> axes{};
+    axes[0] = periodic;
+    const auto grid = CellGrid<D>::cover(box, radius, 1, axes);
     CellList<D> cells;
     ASSERT_EQ(cells.build(grid, x.data(), n), -1);
     std::vector<Real> sorted(n * D);
@@ -31,16 +33,21 @@ void compareWithBruteForce() {
     for (std::size_t i = 0; i < n; ++i)
         forNeighbourRanges<D>(grid, cells.start(), cells.cellOfParticle()[i], [&](Label b, Label e) {
             for (Label j = b; j < e; ++j) {
-                Real r2 = 0;
-                for (int d = 0; d < D; ++d) r2 += std::pow(sorted[i * D + d] - sorted[j * D + d], 2);
-                if (r2 < radius * radius && j != static_cast<Label>(i))
+                Vec<D> r;
+                for (int d = 0; d < D; ++d) r[d] = sorted[i * D + d] - sorted[j * D + d];
+                grid.minimumImage(r);
+                if (r.squaredNorm() < radius * radius && j != static_cast<Label>(i))
                     found.insert({cells.order()[i], cells.order()[j]});
             }
         });
     for (std::size_t i = 0; i < n; ++i)
         for (std::size_t j = 0; j < n; ++j) {
             Real r2 = 0;
-            for (int d = 0; d < D; ++d) r2 += std::pow(x[i * D + d] - x[j * D + d], 2);
+            for (int d = 0; d < D; ++d) {
+                Real dr = x[i * D + d] - x[j * D + d];
+                if (periodic && d == 0) dr -= std::round(dr);  // period 1
+                r2 += dr * dr;
+            }
             if (r2 < radius * radius && i != j) expected.insert({static_cast<Label>(i), static_cast<Label>(j)});
         }
     EXPECT_EQ(found, expected);
@@ -56,6 +63,10 @@ void compareWithBruteForce() {
 
 TEST(cellList, findsTheSamePairsAsBruteForce2D) { compareWithBruteForce<2>(); }
 TEST(cellList, findsTheSamePairsAsBruteForce3D) { compareWithBruteForce<3>(); }
+TEST(cellList, periodicAxisFindsPairsAcrossThePeriod) {
+    compareWithBruteForce<2>(true);
+    compareWithBruteForce<3>(true);
+}
 
 TEST(cellList, reportsAParticleOutsideTheGrid) {
     const auto grid = CellGrid<2>::cover({Vec<2>::Zero(), Vec<2>::Ones()}, 0.1);
