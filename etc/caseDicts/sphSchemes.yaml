@@ -14,9 +14,9 @@ keys:
     doc: smoothing length h in units of the particle spacing dx
   density:
     type: word
-    choices: [continuity]
+    choices: [continuity, summation]
     default: continuity
-    doc: "density from the continuity equation (summation comes with the shock tube)"
+    doc: "continuity equation (with densityDiffusion), or summation rho = sum m W (densityDiffusion then unused; for flows without a free surface, where the truncated sum drops to about 0.76 rho0)"
   pressureGradient:
     type: word
     choices: [symmetric, squared]

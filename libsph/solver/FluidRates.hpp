@@ -17,6 +17,7 @@
 #include "physics/DensityDiffusion.hpp"
 #include "physics/LaminarViscosity.hpp"
 #include "physics/PressureGradient.hpp"
+#include "physics/SummationDensity.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -141,6 +142,45 @@ void computeDensityRate(const RatesInput<D>& in, const DensityDiffusion<DT>& dif
                 ++ns;
             });
         densityRate[i] = drho;
+        list.fluidCount[i] = static_cast<std::int32_t>(nf);
+        list.solidCount[i] = static_cast<std::int32_t>(ns);
+        if (nf > C || ns > C) overflow = true;
+    }
+    list.overflow = overflow;
+}
+
+//- Density of every fluid particle by (normalised) summation, into density; records the
+//  neighbours and kernel gradients in list as computeDensityRate does
+template <int D, class Kernel>
+void computeDensitySum(const RatesInput<D>& in, bool normalised, Real* density, NeighbourList<D>& list) {
+    const FluidArrays<D>& f = in.fluid;
+    const std::size_t C = list.capacity;
+    const KernelAt<Kernel, D> kernel(in.h);
+    bool overflow = false;
+#pragma omp parallel for schedule(static) reduction(|| : overflow)
+    for (std::size_t i = 0; i < f.n; ++i) {
+        SummationDensity sum;
+        sum.add(f.m[i], f.rho[i], kernel.W(0));
+        std::size_t nf = 0, ns = 0;
+        forEachNeighbour<D, Kernel>(
+            in, i,
+            [&](Label j, const Vec<D>& rIJ, Real, const Vec<D>& gradW) {
+                sum.add(f.m[j], f.rho[j], kernel.W(rIJ.norm()));
+                if (nf < C) {
+                    list.fluidIndex[i * C + nf] = static_cast<std::int32_t>(j);
+                    Eigen::Map<Vec<D>>(list.fluidGradW.data() + (i * C + nf) * D) = gradW;
+                }
+                ++nf;
+            },
+            [&](const SolidNeighbours<D>& w, Label j, const Vec<D>& rIJ, Real, const Vec<D>& gradW) {
+                sum.add(w.m[j], w.rho[j], kernel.W(rIJ.norm()));
+                if (ns < C) {
+                    list.solidIndex[i * C + ns] = static_cast<std::int32_t>(j * 8 + (&w - in.solids.data()));
+                    Eigen::Map<Vec<D>>(list.solidGradW.data() + (i * C + ns) * D) = gradW;
+                }
+                ++ns;
+            });
+        density[i] = sum.density(normalised);
         list.fluidCount[i] = static_cast<std::int32_t>(nf);
         list.solidCount[i] = static_cast<std::int32_t>(ns);
         if (nf > C || ns > C) overflow = true;

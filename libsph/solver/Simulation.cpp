@@ -146,6 +146,9 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     withKernel(scheme_.kernel, [&](auto kernel) {
         using K = decltype(kernel);
         kernelW_ = [k = KernelAt<K, D>(h_)](Real r) { return k.W(r); };
+        densitySum_ = [](const RatesInput<D>& in, bool normalised, Real* rho, NeighbourList<D>& list) {
+            computeDensitySum<D, K>(in, normalised, rho, list);
+        };
         wallPressure_ = [this](const FluidArrays<D>& f, std::size_t k) {
             ParticleSet& solid = sets_[solids_[k]];
             extrapolateWallPressure<D, K>(grid_, fluidCells_.start(), f, solidCells_[k].cellOfParticle(),
@@ -303,8 +306,15 @@ template <int D>
 void Simulation<D>::evaluateDensityRate() {
     const std::size_t n = sets_[fluid_].size();
     if (neighbours_.fluidCount.size() != n) neighbours_.resize(n, neighbours_.capacity);
+    using Density = SchemeSettings::Density;
     while (true) {
-        densityRate_(ratesInput(), sets_[fluid_].data("densityRate"), neighbours_);
+        if (scheme_.density == Density::continuity) {
+            densityRate_(ratesInput(), sets_[fluid_].data("densityRate"), neighbours_);
+        } else {
+            summedDensity_.resize(n);
+            densitySum_(ratesInput(), false, summedDensity_.data(),
+                        neighbours_);
+        }
         if (!neighbours_.overflow) break;
         neighbours_.resize(n, neighbours_.capacity * 3 / 2 + 1);
     }
@@ -343,11 +353,13 @@ void Simulation<D>::step(Real dt) {
     sortFluid();
     double t2 = now();
     evaluateDensityRate();
-    {
+    if (scheme_.density == SchemeSettings::Density::continuity) {
         const Real* drho = fluid.data("densityRate");
         Real* rho = fluid.data("density");
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) rho[i] += dt * drho[i];
+    } else {
+        std::copy(summedDensity_.begin(), summedDensity_.end(), fluid.field("density").values.begin());
     }
     updatePressure();
     double t3 = now();

@@ -78,6 +78,8 @@ private:
     std::vector<CellList<D>> solidCells_;
     std::vector<std::vector<Real>> viscousVelocity_;  // per solid set, see AdamiWall.hpp
     std::function<void(const RatesInput<D>&, Real*, NeighbourList<D>&)> densityRate_;
+    std::function<void(const RatesInput<D>&, bool, Real*, NeighbourList<D>&)> densitySum_;
+    std::vector<Real> summedDensity_;
     std::function<void(const RatesInput<D>&, const NeighbourList<D>&, Real*)> acceleration_;
     NeighbourList<D> neighbours_;
     std::function<Real(Real)> kernelW_;

@@ -9,6 +9,8 @@ SchemeSettings SchemeSettings::read(const Case& c) {
     SchemeSettings s;
     s.kernel = d.word("kernel");
     s.hdx = d.scalar("hdx");
+    const std::string density = d.word("density");
+    s.density = density == "summation" ? SchemeSettings::Density::summation : SchemeSettings::Density::continuity;
     s.pressureGradient = d.word("pressureGradient") == "squared" ? PressureGradientForm::squared
                                                                   : PressureGradientForm::symmetric;
     const Dictionary viscosity = d.subDict("viscosity");

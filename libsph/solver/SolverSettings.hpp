@@ -17,6 +17,7 @@ namespace sph {
 struct SchemeSettings {
     std::string kernel;
     Real hdx = 1.3;
+    enum class Density { continuity, summation } density = Density::continuity;
     PressureGradientForm pressureGradient = PressureGradientForm::symmetric;
     bool viscosity = true;  // artificial viscosity
     bool laminar = false;   // laminar (Morris) viscosity instead

@@ -162,3 +162,23 @@ TEST(laminarViscosity, quadraticVelocityGivesNuLaplacian) {
             EXPECT_NEAR(a[2 * i + 1], 0, 1e-12);
         }
 }
+
+TEST(summationDensity, plainAndNormalisedOnALatticeAndAtItsEdge) {
+    LatticeFluid L(30, 0.01, 1.3, CubicSpline::support);
+    NeighbourList<2> list;
+    list.resize(L.set.size(), 128);
+    std::vector<Real> plain(L.set.size()), normalised(L.set.size());
+    computeDensitySum<2, CubicSpline>(L.input(), false, plain.data(), list);
+    computeDensitySum<2, CubicSpline>(L.input(), true, normalised.data(), list);
+    // the lattice sum of the kernel, dx^2 sum_j W(r_ij), 1 for an exact integral
+    Real latticeSum = 0;
+    for (int i = -4; i <= 4; ++i)
+        for (int j = -4; j <= 4; ++j) latticeSum += L.dx * L.dx * CubicSpline::W<2>(std::hypot(i, j) * L.dx, L.h);
+    EXPECT_NEAR(latticeSum, 1.0, 0.01);
+    for (std::size_t i = 0; i < L.set.size(); ++i) {
+        if (L.interior(i, 2)) EXPECT_NEAR(plain[i], L.rho0 * latticeSum, 1e-9);
+        EXPECT_NEAR(normalised[i], L.rho0, 1e-9);  // everywhere, the edges included
+        const Vec<2> p = L.x(i);
+        if (p.x() < L.dx && p.y() > 0.1 && p.y() < 0.2) EXPECT_LT(plain[i], 0.8 * L.rho0);  // truncated at the edge: 0.763 rho0
+    }
+}
