@@ -453,6 +453,8 @@ int Simulation<D>::run() {
         return 0;
     }
     const Real startTime = time_;
+    const bool terminal = ::isatty(STDOUT_FILENO);  // a progress bar instead of log lines
+    double nextBar = 0;
     const auto wallStart = std::chrono::steady_clock::now();
     auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(); };
     const long firstStep = step_;
@@ -476,12 +478,21 @@ int Simulation<D>::run() {
             write(Case::timeName(time_, control_.timePrecision));
             ++nextWriteIndex;
         }
-        if (step_ % control_.logInterval == 0 || writeNow || done) {
+        if (step_ % control_.logInterval == 0 || writeNow || done || (terminal && seconds() > nextBar)) {
             const double elapsed = seconds();
             const double rate = static_cast<double>(particles) * (step_ - firstStep) / std::max(elapsed, 1e-9);
             const double eta = elapsed * (end - time_) / std::max(time_ - startTime, 1e-30);
-            std::printf("Time = %-10.6g dt = %.3e  step %-8ld |v|max %-9.3g %.3g particle-steps/s  elapsed %.1f s  ETA %.0f s%s\n",
-                        time_, dt, step_, maxSpeed_, rate, elapsed, eta, writeNow ? "  (written)" : "");
+            if (terminal) {  // one line, redrawn: a progress bar
+                const int width = 30, filled = static_cast<int>(width * (time_ - startTime) / (end - startTime));
+                std::printf("\r[%s%s] %3.0f%%  Time = %-10.6g step %-8ld %.3g particle-steps/s  ETA %.0f s   ",
+                            std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
+                            100.0 * (time_ - startTime) / (end - startTime), time_, step_, rate, eta);
+                if (writeNow) std::printf("\n  written %s\n", Case::timeName(time_, control_.timePrecision).c_str());
+                nextBar = elapsed + 0.5;
+            } else {
+                std::printf("Time = %-10.6g dt = %.3e  step %-8ld |v|max %-9.3g %.3g particle-steps/s  elapsed %.1f s  ETA %.0f s%s\n",
+                            time_, dt, step_, maxSpeed_, rate, elapsed, eta, writeNow ? "  (written)" : "");
+            }
             std::fflush(stdout);
         }
         if (done) break;
