@@ -63,6 +63,10 @@ keys:
         doc: "generalised wall boundary (Adami, Hu & Adams 2012): pressure extrapolated from the fluid"
         keys:
           slip: {type: word, choices: [noSlip, freeSlip], default: freeSlip, doc: "viscous term with walls on (noSlip) or off (freeSlip). With artificial viscosity, noSlip acts as a numerical wall friction (it slows the dam-break front by 2.5% at dx = 0.02 m)"}
+      dynamic:
+        doc: "dynamic boundary particles (Crespo et al. 2007, as DualSPHysics): wall density from the continuity equation, at least rho0, pressure from the equation of state"
+        keys:
+          slip: {type: word, choices: [noSlip, freeSlip], default: freeSlip, doc: "viscous term with walls on (noSlip, with the wall's velocity) or off (freeSlip)"}
   integrator:
     type: word
     choices: [kickDriftKick]

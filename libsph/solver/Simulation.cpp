@@ -6,6 +6,7 @@
 #include "io/TimeFolder.hpp"
 #include "io/VtpFile.hpp"
 #include "kernels/Kernels.hpp"
+#include "boundaries/DynamicBoundary.hpp"
 #include "solver/Interrupt.hpp"
 
 #include <omp.h>
@@ -137,7 +138,7 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
             fail(solid.name() + " particle at " + formatPoint<D>(solid.data("position") + outside * D) +
                  " lies outside the domain: enlarge domain in system/controlDict");
         solid.reorder(solidCells_[k].order());
-        viscousVelocity_.emplace_back(solid.size() * D, Real(0));
+        viscousVelocity_.emplace_back(solid.field("velocity").values);
     }
 
     artificial_ = ArtificialViscosity{scheme_.alpha, scheme_.beta, eos_.c0, h_};
@@ -148,6 +149,14 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         kernelW_ = [k = KernelAt<K, D>(h_)](Real r) { return k.W(r); };
         densitySum_ = [](const RatesInput<D>& in, bool normalised, Real* rho, NeighbourList<D>& list) {
             computeDensitySum<D, K>(in, normalised, rho, list);
+        };
+        dynamicWalls_ = [this](const FluidArrays<D>& f, std::size_t k, Real dt) {
+            ParticleSet& solid = sets_[solids_[k]];
+            advanceDynamicBoundary<D, K>(grid_, fluidCells_.start(), f, solidCells_[k].cellOfParticle(),
+                                         SolidArrays<D>{solid.data("position"), solid.data("velocity"),
+                                                        solid.data("density"), solid.data("pressure"),
+                                                        viscousVelocity_[k].data(), solid.size(), Vec<D>::Zero()},
+                                         h_, eos_, dt);
         };
         wallPressure_ = [this](const FluidArrays<D>& f, std::size_t k) {
             ParticleSet& solid = sets_[solids_[k]];
@@ -324,7 +333,8 @@ template <int D>
 void Simulation<D>::evaluateAcceleration() {
     const RatesInput<D> in = ratesInput();
     double t0 = now();
-    for (std::size_t k = 0; k < solids_.size(); ++k) wallPressure_(in.fluid, k);
+    if (!scheme_.dynamicWalls)
+        for (std::size_t k = 0; k < solids_.size(); ++k) wallPressure_(in.fluid, k);
     double t1 = now();
     acceleration_(in, neighbours_, sets_[fluid_].data("acceleration"));
     times_.wallPressure += t1 - t0;
@@ -353,6 +363,10 @@ void Simulation<D>::step(Real dt) {
     sortFluid();
     double t2 = now();
     evaluateDensityRate();
+    if (scheme_.dynamicWalls) {
+        const RatesInput<D> in = ratesInput();
+        for (std::size_t k = 0; k < solids_.size(); ++k) dynamicWalls_(in.fluid, k, dt);
+    }
     if (scheme_.density == SchemeSettings::Density::continuity) {
         const Real* drho = fluid.data("densityRate");
         Real* rho = fluid.data("density");

@@ -86,6 +86,7 @@ private:
     std::vector<std::unique_ptr<FunctionObject<D>>> functions_;
     void evaluateDensityRate();
     std::function<void(const FluidArrays<D>&, std::size_t solid)> wallPressure_;
+    std::function<void(const FluidArrays<D>&, std::size_t solid, Real dt)> dynamicWalls_;
     ArtificialViscosity artificial_;
     Real time_ = 0;
     mutable Real maxSpeed_ = 0;

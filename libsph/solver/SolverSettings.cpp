@@ -27,6 +27,7 @@ SchemeSettings SchemeSettings::read(const Case& c) {
                                                 : DensityDiffusionType::fourtakas;
     if (s.diffusion != DensityDiffusionType::none) s.delta = diffusion.scalar("delta");
     s.noSlip = d.subDict("wallBoundary").word("slip") == "noSlip";
+    s.dynamicWalls = d.subDict("wallBoundary").word("type") == "dynamic";
     s.forceCoefficient = d.subDict("timeStep").scalar("forceCoefficient");
     s.viscousCoefficient = d.subDict("timeStep").scalar("viscousCoefficient");
     return s;

@@ -25,6 +25,7 @@ struct SchemeSettings {
     DensityDiffusionType diffusion = DensityDiffusionType::fourtakas;
     Real delta = 0.1;
     bool noSlip = true;
+    bool dynamicWalls = false;  // DBC instead of Adami
     Real forceCoefficient = 0.25, viscousCoefficient = 0.125;
 
     static SchemeSettings read(const Case& c);

@@ -3,6 +3,7 @@
 
   hydrostatic  still tank (hydrostaticTank, dx = 0.05 m, 3 s): probe pressure within 1% of
                rho0 g (H - y) below the surface layer, fluid still, no particle through a wall
+  hydrostaticDynamicWalls  the same with dynamic boundary particles (DBC)
   damBreak     dam break (damBreak, dx = 0.04 m, to T = 3.1): surge front within 5% of the band
                between Martin & Moyce and Koshizuka & Oka for 1 <= T <= 3, time shifted by 0.25
   restart      a run restarted from a written time reproduces the next written state exactly
@@ -27,8 +28,9 @@ bindir, srcdir, which = sys.argv[1:4]
 failures = []
 
 
-def hydrostatic():
+def hydrostatic(walls="adami"):
     c = Case(bindir, srcdir, "hydrostaticTank")
+    c.edit("system/sphSchemes", "wallBoundary", "{type: %s}" % walls)
     c.edit("system/sphGenerateDict", "dx", "0.05")
     c.edit("system/controlDict", "endTime", "3")
     c.edit("system/controlDict", "writeInterval", "1")
@@ -147,7 +149,7 @@ def poiseuille():
     c.clean()
 
 
-{"poiseuille": poiseuille, "hydrostatic": hydrostatic, "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
+{"poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up}[which]()
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
