@@ -6,7 +6,6 @@
 #include "io/TimeFolder.hpp"
 #include "io/VtpFile.hpp"
 #include "kernels/Kernels.hpp"
-#include "boundaries/DynamicBoundary.hpp"
 #include "solver/Interrupt.hpp"
 
 #include <omp.h>
@@ -16,29 +15,12 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
-#include <type_traits>
 
 namespace sph {
 
 namespace {
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-
-template <class F>
-decltype(auto) withPressureGradient(PressureGradientForm form, F&& f) {
-    if (form == PressureGradientForm::squared)
-        return f(std::integral_constant<PressureGradientForm, PressureGradientForm::squared>{});
-    return f(std::integral_constant<PressureGradientForm, PressureGradientForm::symmetric>{});
-}
-
-template <class F>
-decltype(auto) withDiffusion(DensityDiffusionType type, F&& f) {
-    using T = DensityDiffusionType;
-    if (type == T::none) return f(std::integral_constant<T, T::none>{});
-    if (type == T::molteniColagrossi) return f(std::integral_constant<T, T::molteniColagrossi>{});
-    return f(std::integral_constant<T, T::fourtakas>{});
-}
 
 void ensureField(ParticleSet& set, const std::string& name, const std::string& unit, int components, bool& present) {
     present = set.hasField(name);
@@ -141,56 +123,7 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         viscousVelocity_.emplace_back(solid.field("velocity").values);
     }
 
-    artificial_ = ArtificialViscosity{scheme_.alpha, scheme_.beta, eos_.c0, h_};
-    const Real g = gravity_.norm();
-    const Real B = eos_.rho0 * eos_.c0 * eos_.c0 / eos_.gamma;
-    withKernel(scheme_.kernel, [&](auto kernel) {
-        using K = decltype(kernel);
-        kernelW_ = [k = KernelAt<K, D>(h_)](Real r) { return k.W(r); };
-        densitySum_ = [](const RatesInput<D>& in, bool normalised, Real* rho, NeighbourList<D>& list) {
-            computeDensitySum<D, K>(in, normalised, rho, list);
-        };
-        dynamicWalls_ = [this](const FluidArrays<D>& f, std::size_t k, Real dt) {
-            ParticleSet& solid = sets_[solids_[k]];
-            advanceDynamicBoundary<D, K>(grid_, fluidCells_.start(), f, solidCells_[k].cellOfParticle(),
-                                         SolidArrays<D>{solid.data("position"), solid.data("velocity"),
-                                                        solid.data("density"), solid.data("pressure"),
-                                                        viscousVelocity_[k].data(), solid.size(), Vec<D>::Zero()},
-                                         h_, eos_, dt);
-        };
-        wallPressure_ = [this](const FluidArrays<D>& f, std::size_t k) {
-            ParticleSet& solid = sets_[solids_[k]];
-            extrapolateWallPressure<D, K>(grid_, fluidCells_.start(), f, solidCells_[k].cellOfParticle(),
-                                          SolidArrays<D>{solid.data("position"), solid.data("velocity"),
-                                                         solid.data("density"), solid.data("pressure"),
-                                                         viscousVelocity_[k].data(), solid.size(), Vec<D>::Zero()},
-                                          Vec<D>(gravity_ + bodyForce_), h_, eos_);
-        };
-        withPressureGradient(scheme_.pressureGradient, [&](auto pg) {
-            constexpr PressureGradientForm PG = decltype(pg)::value;
-            withDiffusion(scheme_.diffusion, [&](auto dt) {
-                constexpr DensityDiffusionType DT = decltype(dt)::value;
-                DensityDiffusion<DT> diffusion;
-                diffusion.coefficient = scheme_.delta * h_ * eos_.c0;
-                diffusion.g = g;
-                diffusion.rho0 = eos_.rho0;
-                diffusion.linearEquationOfState = eos_.type == EquationOfState::Type::linear;
-                diffusion.B = diffusion.linearEquationOfState ? eos_.c0 * eos_.c0 : B;
-                diffusion.inverseGamma = 1 / eos_.gamma;
-                densityRate_ = [diffusion](const RatesInput<D>& in, Real* drho, NeighbourList<D>& list) {
-                    computeDensityRate<D, K, DT>(in, diffusion, drho, list);
-                };
-                if (scheme_.laminar)
-                    acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a) {
-                        computeAcceleration<D, K, PG, ViscosityType::laminar>(in, list, a);
-                    };
-                else
-                    acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a) {
-                        computeAcceleration<D, K, PG, ViscosityType::artificial>(in, list, a);
-                    };
-            });
-        });
-    });
+    bindScheme();
 
     if (solids_.size() > 8) fail(c.timePath(start.name).string() + ": more than 8 wall and body sets");
     // room for the neighbours of a particle compressed to densityRatio, with a margin

@@ -54,6 +54,8 @@ public:
     const std::vector<ParticleSet>& sets() const { return sets_; }
 
 private:
+    void bindScheme();  // SchemeBinding.cpp
+    SolidArrays<D> solidArrays(std::size_t solid);
     void sortFluid();
     RatesInput<D> ratesInput();
     void evaluateAcceleration();

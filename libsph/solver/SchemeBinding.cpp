@@ -1,0 +1,95 @@
+// Description
+//     Binding the scheme of system/sphSchemes to the particle loops, once per run: the kernel,
+//     the pressure-gradient form, the diffusion and viscosity variants are template
+//     parameters of the passes, chosen here and stored as std::function members of the
+//     Simulation, so that no choice is made per pair.
+
+#include "boundaries/DynamicBoundary.hpp"
+#include "kernels/Kernels.hpp"
+#include "solver/Simulation.hpp"
+
+#include <type_traits>
+
+namespace sph {
+
+namespace {
+
+template <class F>
+decltype(auto) withPressureGradient(PressureGradientForm form, F&& f) {
+    if (form == PressureGradientForm::squared)
+        return f(std::integral_constant<PressureGradientForm, PressureGradientForm::squared>{});
+    return f(std::integral_constant<PressureGradientForm, PressureGradientForm::symmetric>{});
+}
+
+template <class F>
+decltype(auto) withDiffusion(DensityDiffusionType type, F&& f) {
+    using T = DensityDiffusionType;
+    if (type == T::none) return f(std::integral_constant<T, T::none>{});
+    if (type == T::molteniColagrossi) return f(std::integral_constant<T, T::molteniColagrossi>{});
+    return f(std::integral_constant<T, T::fourtakas>{});
+}
+
+}  // namespace
+
+template <int D>
+SolidArrays<D> Simulation<D>::solidArrays(std::size_t k) {
+    ParticleSet& solid = sets_[solids_[k]];
+    return SolidArrays<D>{solid.data("position"), solid.data("velocity"), solid.data("density"),
+                          solid.data("pressure"), viscousVelocity_[k].data(), solid.size(), Vec<D>::Zero()};
+}
+
+template <int D>
+void Simulation<D>::bindScheme() {
+    artificial_ = ArtificialViscosity{scheme_.alpha, scheme_.beta, eos_.c0, h_};
+    const Real g = gravity_.norm();
+    const Real B = eos_.rho0 * eos_.c0 * eos_.c0 / eos_.gamma;
+    withKernel(scheme_.kernel, [&](auto kernel) {
+        using K = decltype(kernel);
+        kernelW_ = [k = KernelAt<K, D>(h_)](Real r) { return k.W(r); };
+        densitySum_ = [](const RatesInput<D>& in, bool normalised, Real* rho, NeighbourList<D>& list) {
+            computeDensitySum<D, K>(in, normalised, rho, list);
+        };
+        dynamicWalls_ = [this](const FluidArrays<D>& f, std::size_t k, Real dt) {
+            advanceDynamicBoundary<D, K>(grid_, fluidCells_.start(), f, solidCells_[k].cellOfParticle(),
+                                         solidArrays(k), h_, eos_, dt);
+        };
+        wallPressure_ = [this](const FluidArrays<D>& f, std::size_t k) {
+            extrapolateWallPressure<D, K>(grid_, fluidCells_.start(), f, solidCells_[k].cellOfParticle(),
+                                          solidArrays(k), Vec<D>(gravity_ + bodyForce_), h_, eos_);
+        };
+        withPressureGradient(scheme_.pressureGradient, [&](auto pg) {
+            constexpr PressureGradientForm PG = decltype(pg)::value;
+            withDiffusion(scheme_.diffusion, [&](auto dt) {
+                constexpr DensityDiffusionType DT = decltype(dt)::value;
+                DensityDiffusion<DT> diffusion;
+                diffusion.coefficient = scheme_.delta * h_ * eos_.c0;
+                diffusion.g = g;
+                diffusion.rho0 = eos_.rho0;
+                diffusion.linearEquationOfState = eos_.type == EquationOfState::Type::linear;
+                diffusion.B = diffusion.linearEquationOfState ? eos_.c0 * eos_.c0 : B;
+                diffusion.inverseGamma = 1 / eos_.gamma;
+                densityRate_ = [diffusion](const RatesInput<D>& in, Real* drho, NeighbourList<D>& list) {
+                    computeDensityRate<D, K, DT>(in, diffusion, drho, list);
+                };
+                if (scheme_.laminar)
+                    acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a) {
+                        computeAcceleration<D, K, PG, ViscosityType::laminar>(in, list, a);
+                    };
+                else
+                    acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a) {
+                        computeAcceleration<D, K, PG, ViscosityType::artificial>(in, list, a);
+                    };
+            });
+        });
+    });
+
+}
+
+template void Simulation<1>::bindScheme();
+template void Simulation<2>::bindScheme();
+template void Simulation<3>::bindScheme();
+template SolidArrays<1> Simulation<1>::solidArrays(std::size_t);
+template SolidArrays<2> Simulation<2>::solidArrays(std::size_t);
+template SolidArrays<3> Simulation<3>::solidArrays(std::size_t);
+
+}  // namespace sph
