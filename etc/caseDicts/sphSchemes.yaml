@@ -69,9 +69,14 @@ keys:
           slip: {type: word, choices: [noSlip, freeSlip], default: freeSlip, doc: "viscous term with walls on (noSlip, with the wall's velocity) or off (freeSlip)"}
   integrator:
     type: word
-    choices: [kickDriftKick]
+    choices: [kickDriftKick, arkode]
     default: kickDriftKick
-    doc: "kick-drift-kick (velocity Verlet): one force evaluation per step"
+    doc: "kickDriftKick (Stormer-Verlet, density advanced like the position, two neighbour passes a step), or arkode (SUNDIALS explicit adaptive Runge-Kutta of order 4, for comparisons; Adami walls and continuity density only)"
+  arkode:
+    type: dict
+    doc: settings of the arkode integrator
+    keys:
+      relativeTolerance: {type: scalar, range: "(0, 0.1]", default: 1.0e-4, doc: "relative error per step; absolute tolerances are this times dx (positions), c0 (velocities) and rho0 (densities)"}
   timeStep:
     type: dict
     doc: "dt = min(CFL h / (c0 + |v|max), forceCoefficient sqrt(h / |a|max), viscousCoefficient h^2 / nu); CFL is in controlDict"

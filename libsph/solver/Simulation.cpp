@@ -142,8 +142,87 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         std::swap(unused, fluid.field("densityRate").values);
         evaluateAcceleration();
     }
+    if (scheme_.arkode) {
+        const std::size_t n = fluid.size();
+        std::vector<Real> y(n * (2 * D + 1)), tolerance(y.size());
+        std::copy(fluid.data("position"), fluid.data("position") + n * D, y.begin());
+        std::copy(fluid.data("velocity"), fluid.data("velocity") + n * D, y.begin() + n * D);
+        std::copy(fluid.data("density"), fluid.data("density") + n, y.begin() + 2 * n * D);
+        const Real rtol = scheme_.arkodeRelativeTolerance;
+        std::fill(tolerance.begin(), tolerance.begin() + n * D, rtol * dx_);
+        std::fill(tolerance.begin() + n * D, tolerance.begin() + 2 * n * D, rtol * eos_.c0);
+        std::fill(tolerance.begin() + 2 * n * D, tolerance.end(), rtol * eos_.rho0);
+        arkode_ = std::make_unique<ArkodeIntegrator>(y.size(), y.data(), tolerance.data(), rtol, time_,
+                                                     [this](Real, const Real* state, Real* rate) { stateRates(state, rate); });
+    }
     functions_ = makeFunctionObjects<D>(c, start.name, *this);
     if (log) printHeader(start.name);
+}
+
+template <int D>
+void Simulation<D>::stateRates(const Real* y, Real* dydt) {
+    const std::size_t n = sets_[fluid_].size();
+    const Real *x = y, *v = y + n * D, *rho = y + 2 * n * D;
+    sortedX_.assign(x, x + n * D);
+    for (std::size_t i = 0; i < n; ++i) grid_.wrap(sortedX_.data() + i * D);
+    const long outside = fluidCells_.build(grid_, sortedX_.data(), n);
+    if (outside >= 0)
+        fail("blow-up at t = " + std::to_string(time_) + " s: a fluid particle at " +
+             formatPoint<D>(sortedX_.data() + outside * D) + " left the domain (arkode stage)");
+    const auto& order = fluidCells_.order();
+    const Real* mass = sets_[fluid_].data("mass");
+    std::vector<Real> wrapped(sortedX_);
+    sortedV_.resize(n * D), sortedRho_.resize(n), sortedP_.resize(n), sortedM_.resize(n);
+    sortedA_.resize(n * D), sortedDrho_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = static_cast<std::size_t>(order[k]);
+        for (int d = 0; d < D; ++d) sortedX_[k * D + d] = wrapped[i * D + d], sortedV_[k * D + d] = v[i * D + d];
+        sortedRho_[k] = rho[i];
+        sortedP_[k] = eos_.pressure(rho[i]);
+        sortedM_[k] = mass[i];
+    }
+    const FluidArrays<D> f{sortedX_.data(), sortedV_.data(), sortedRho_.data(), sortedP_.data(), sortedM_.data(), n};
+    const RatesInput<D> in = ratesInput(f);
+    if (neighbours_.fluidCount.size() != n) neighbours_.resize(n, neighbours_.capacity);
+    while (true) {
+        densityRate_(in, sortedDrho_.data(), neighbours_);
+        if (!neighbours_.overflow) break;
+        neighbours_.resize(n, neighbours_.capacity * 3 / 2 + 1);
+    }
+    for (std::size_t k = 0; k < solids_.size(); ++k) wallPressure_(f, k);
+    acceleration_(in, neighbours_, sortedA_.data());
+    std::copy(v, v + n * D, dydt);
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = static_cast<std::size_t>(order[k]);
+        for (int d = 0; d < D; ++d) dydt[n * D + i * D + d] = sortedA_[k * D + d];
+        dydt[2 * n * D + i] = sortedDrho_[k];
+    }
+}
+
+template <int D>
+Real Simulation<D>::arkodeStep(Real tStop) {
+    ParticleSet& fluid = sets_[fluid_];
+    const std::size_t n = fluid.size();
+    const Real before = time_;
+    time_ = arkode_->step(tStop, stableTimeStep());
+    const Real* y = arkode_->state();
+    std::copy(y, y + n * D, fluid.data("position"));
+    for (std::size_t i = 0; i < n; ++i) grid_.wrap(fluid.data("position") + i * D);
+    std::copy(y + n * D, y + 2 * n * D, fluid.data("velocity"));
+    std::copy(y + 2 * n * D, y + 2 * n * D + n, fluid.data("density"));
+    updatePressure();
+    // for output, the rates of the last stage, back in the stored order
+    const auto& order = fluidCells_.order();
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = static_cast<std::size_t>(order[k]);
+        for (int d = 0; d < D; ++d) fluid.data("acceleration")[i * D + d] = sortedA_[k * D + d];
+        fluid.data("densityRate")[i] = sortedDrho_[k];
+    }
+    // cells of the new positions, for the function objects (through order())
+    if (fluidCells_.build(grid_, fluid.data("position"), n) >= 0) fail("blow-up: a fluid particle left the domain");
+    ++step_;
+    checkState();
+    return time_ - before;
 }
 
 template <int D>
@@ -169,9 +248,12 @@ Real Simulation<D>::interpolate(const std::string& name, int component, const Ve
     if (cell < 0) return std::nan("");
     const Field& field = fluid.field(name);
     const Real *px = fluid.data("position"), *m = fluid.data("mass"), *rho = fluid.data("density");
+    // with arkode the fluid keeps its order and the cells index it through order()
+    const Label* order = arkode_ ? fluidCells_.order().data() : nullptr;
     Real sum = 0, weight = 0;
     forNeighbourRanges<D>(grid_, fluidCells_.start(), cell, [&](Label begin, Label end) {
-        for (Label j = begin; j < end; ++j) {
+        for (Label k = begin; k < end; ++k) {
+            const Label j = order ? order[k] : k;
             Vec<D> r = x - Eigen::Map<const Vec<D>>(px + j * D);
             grid_.minimumImage(r);
             const Real w = kernelW_(r.norm()) * m[j] / rho[j];
@@ -198,6 +280,8 @@ void Simulation<D>::printHeader(const std::string& startName) const {
                 scheme_.diffusion == DensityDiffusionType::none ? "none"
                 : scheme_.diffusion == DensityDiffusionType::fourtakas ? "fourtakas" : "molteniColagrossi",
                 scheme_.delta);
+    std::printf("Integrator: %s\n", scheme_.arkode ? "arkode (SUNDIALS ERKStep, adaptive, order 4)"
+                                                    : "kickDriftKick (Stormer-Verlet)");
     std::printf("Starting from time %s (t = %.9g s) to endTime %g s, writing every %g s\n\n", startName.c_str(), time_,
                 control_.endTime, control_.writeInterval);
     std::fflush(stdout);
@@ -230,8 +314,12 @@ void Simulation<D>::updatePressure() {
 template <int D>
 RatesInput<D> Simulation<D>::ratesInput() {
     ParticleSet& fluid = sets_[fluid_];
-    const FluidArrays<D> f{fluid.data("position"), fluid.data("velocity"), fluid.data("density"),
-                           fluid.data("pressure"), fluid.data("mass"), fluid.size()};
+    return ratesInput(FluidArrays<D>{fluid.data("position"), fluid.data("velocity"), fluid.data("density"),
+                                     fluid.data("pressure"), fluid.data("mass"), fluid.size()});
+}
+
+template <int D>
+RatesInput<D> Simulation<D>::ratesInput(const FluidArrays<D>& f) {
     RatesInput<D> in{&grid_, &fluidCells_.start(), &fluidCells_.cellOfParticle(), f, {}, Vec<D>(gravity_ + bodyForce_),
                      gravity_.norm() > 0 ? Vec<D>(-gravity_.normalized()) : Vec<D>::Zero(), h_, scheme_.viscosity,
                      artificial_, LaminarViscosity{nu_, h_}};
@@ -417,7 +505,12 @@ int Simulation<D>::run() {
         } else if (time_ + 1.5 * dt > nextWrite) {
             dt = 0.5 * (nextWrite - time_);
         }
-        step(dt);
+        if (arkode_) {
+            dt = arkodeStep(nextWrite);
+            writeNow = time_ >= nextWrite * (1 - 1e-12);
+        } else {
+            step(dt);
+        }
         if (writeNow) time_ = nextWrite;
         for (auto& f : functions_) f->execute(*this);
         const bool done = time_ >= end * (1 - 1e-12);

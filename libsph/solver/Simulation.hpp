@@ -21,6 +21,7 @@
 
 #include "case/Case.hpp"
 #include "functionObjects/FunctionObject.hpp"
+#include "integrators/ArkodeIntegrator.hpp"
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 #include "physics/EquationOfState.hpp"
@@ -58,6 +59,11 @@ private:
     SolidArrays<D> solidArrays(std::size_t solid);
     void sortFluid();
     RatesInput<D> ratesInput();
+    RatesInput<D> ratesInput(const FluidArrays<D>& fluid);
+    //- dy/dt for the arkode integrator, y = (x, v, rho) of the fluid in its stored order
+    void stateRates(const Real* y, Real* dydt);
+    //- One arkode step, no further than tStop; returns its size
+    Real arkodeStep(Real tStop);
     void evaluateAcceleration();
     void updatePressure();
     void checkState() const;
@@ -82,6 +88,8 @@ private:
     std::function<void(const RatesInput<D>&, Real*, NeighbourList<D>&)> densityRate_;
     std::function<void(const RatesInput<D>&, bool, Real*, NeighbourList<D>&)> densitySum_;
     std::vector<Real> summedDensity_;
+    std::unique_ptr<ArkodeIntegrator> arkode_;
+    std::vector<Real> sortedX_, sortedV_, sortedRho_, sortedP_, sortedM_, sortedA_, sortedDrho_;
     std::function<void(const RatesInput<D>&, const NeighbourList<D>&, Real*)> acceleration_;
     NeighbourList<D> neighbours_;
     std::function<Real(Real)> kernelW_;

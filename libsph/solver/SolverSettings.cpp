@@ -28,6 +28,11 @@ SchemeSettings SchemeSettings::read(const Case& c) {
     if (s.diffusion != DensityDiffusionType::none) s.delta = diffusion.scalar("delta");
     s.noSlip = d.subDict("wallBoundary").word("slip") == "noSlip";
     s.dynamicWalls = d.subDict("wallBoundary").word("type") == "dynamic";
+    s.arkode = d.word("integrator") == "arkode";
+    s.arkodeRelativeTolerance = d.subDict("arkode").scalar("relativeTolerance");
+    if (s.arkode && s.dynamicWalls) d.error("integrator", "arkode works with the adami wall boundary only");
+    if (s.arkode && s.density != SchemeSettings::Density::continuity)
+        d.error("integrator", "arkode integrates the continuity density only");
     s.forceCoefficient = d.subDict("timeStep").scalar("forceCoefficient");
     s.viscousCoefficient = d.subDict("timeStep").scalar("viscousCoefficient");
     return s;

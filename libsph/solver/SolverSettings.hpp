@@ -27,6 +27,8 @@ struct SchemeSettings {
     bool noSlip = true;
     bool dynamicWalls = false;  // DBC instead of Adami
     Real forceCoefficient = 0.25, viscousCoefficient = 0.125;
+    bool arkode = false;  // the SUNDIALS integrator instead of kick-drift-kick
+    Real arkodeRelativeTolerance = 1e-4;
 
     static SchemeSettings read(const Case& c);
 };

@@ -9,6 +9,8 @@
   restart      a run restarted from a written time reproduces the next written state exactly
   interrupt    SIGINT writes the current state, exits 130, and the run continues from it
   blowUp       a violated limit stops the run with a message, exit 1, earlier states kept
+  arkode       the dam break (dx = 0.04 m) with the SUNDIALS integrator: front within 0.5%
+               of the kick-drift-kick front at every write from T = 1 to 3
   poiseuille   start-up of a periodic channel flow (poiseuilleFlow, 20 particles across, to
                0.3 s): velocity within 1% of u_max of the series solution at every write
 Usage: solverRegression.py <bin dir> <source dir> <test>
@@ -130,6 +132,26 @@ def blow_up():
     c.clean()
 
 
+def arkode():
+    fronts = []
+    for integrator in ("kickDriftKick", "arkode"):
+        c = Case(bindir, srcdir, "damBreak")
+        c.edit("system/sphGenerateDict", "dx", "0.04")
+        c.edit("system/sphSchemes", "integrator", integrator)
+        c.edit("system/controlDict", "writeInterval", "0.05")
+        c.run("sphGenerate")
+        r = c.run("sphSolve")
+        report(failures, f"{integrator}: runs to the end", "End:" in r.stdout)
+        subprocess.run(["/usr/bin/python3", os.path.join(c.root, "surgeFront.py"), c.root, "--no-plot"],
+                       capture_output=True, check=True)
+        fronts.append(np.loadtxt(os.path.join(c.root, "surgeFront.csv"), delimiter=",", skiprows=1))
+        c.clean()
+    a, b = fronts
+    sel = (a[:, 0] >= 1) & (a[:, 0] <= 3)
+    diff = np.abs(b[sel, 1] / a[sel, 1] - 1).max()
+    report(failures, f"arkode front within 0.5% of kickDriftKick's for 1 <= T <= 3 ({100 * diff:.2f}%)", diff < 0.005)
+
+
 def poiseuille():
     c = Case(bindir, srcdir, "poiseuilleFlow")
     c.edit("system/sphGenerateDict", "dx", "5.0e-5")
@@ -149,7 +171,7 @@ def poiseuille():
     c.clean()
 
 
-{"poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
+{"arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up}[which]()
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)

@@ -1,0 +1,39 @@
+#pragma once
+// Description
+//     An explicit adaptive Runge-Kutta integrator from SUNDIALS (ARKODE's ERKStep, default
+//     4th-order table with embedded error estimate) for the fluid state y = (x, v, rho),
+//     as an option to compare the symplectic default against: dy/dt = (v, a(x, v, rho),
+//     drho/dt(x, v, rho)), both rates from one state. The step adapts to the tolerances and
+//     is capped by the acoustic and force conditions. Not symplectic; a restart continues
+//     the trajectory but not bit for bit (ARKODE's step-size history starts afresh).
+//     (sphSchemes: integrator arkode; arkode {relativeTolerance, ...})
+
+#include "core/Types.hpp"
+
+#include <functional>
+#include <memory>
+
+namespace sph {
+
+class ArkodeIntegrator {
+public:
+    //- rates(t, y, dydt): y and dydt hold x (n D), v (n D), rho (n)
+    using Rates = std::function<void(Real t, const Real* y, Real* dydt)>;
+
+    ArkodeIntegrator(std::size_t stateSize, const Real* y0, const Real* absoluteTolerances, Real relativeTolerance,
+                     Real t0, Rates rates);
+    ~ArkodeIntegrator();
+    ArkodeIntegrator(const ArkodeIntegrator&) = delete;
+    ArkodeIntegrator& operator=(const ArkodeIntegrator&) = delete;
+
+    //- One adaptive step, no further than tStop and no longer than maxStep; returns the new time
+    Real step(Real tStop, Real maxStep);
+    const Real* state() const;
+    long steps() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sph
