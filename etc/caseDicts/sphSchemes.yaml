@@ -54,6 +54,10 @@ keys:
         doc: Fourtakas et al. 2019 (Molteni-Colagrossi less its hydrostatic part)
         keys:
           delta: {type: scalar, range: "[0, 1]", default: 0.1, doc: diffusion coefficient}
+      antuono:
+        doc: "Antuono et al. 2010 / Marrone et al. 2011, with the renormalised density gradient (one more neighbour pass a step)"
+        keys:
+          delta: {type: scalar, range: "[0, 1]", default: 0.1, doc: diffusion coefficient}
   wallBoundary:
     type: select
     default: {type: adami}

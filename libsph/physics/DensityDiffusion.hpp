@@ -12,7 +12,12 @@
 //       expanded to second order in z_ij. Both agree at the free surface; at depth the
 //       surface form leaves a spurious density source (a still column's pressure creeps up
 //       by about 0.5% per second at H / dx = 18), the local form 7x less (see the tests).
-//     (sphSchemes: densityDiffusion {type: none | molteniColagrossi | fourtakas, delta})
+//     antuono (Antuono et al. 2010, Marrone et al. 2011): psi_ij = 2 (rho_j - rho_i) r_ji / |r_ij|^2
+//       - (<grad rho>_i + <grad rho>_j), with the renormalised density gradient
+//       <grad rho>_i = sum_j (rho_j - rho_i) L_i grad_i W_ij V_j, L_i = [sum_j r_ji (x) grad_i W_ij V_j]^-1,
+//       computed in a pass of its own before the density pass; the term vanishes for any
+//       linear density field, so the hydrostatic one is left (almost) alone too.
+//     (sphSchemes: densityDiffusion {type: none | molteniColagrossi | fourtakas | antuono, delta})
 
 #include "core/Types.hpp"
 
@@ -20,7 +25,7 @@
 
 namespace sph {
 
-enum class DensityDiffusionType { none, molteniColagrossi, fourtakas };
+enum class DensityDiffusionType { none, molteniColagrossi, fourtakas, antuono };
 
 template <DensityDiffusionType type>
 struct DensityDiffusion {
@@ -58,6 +63,13 @@ struct DensityDiffusion {
                 difference -= (hydrostatic.c1 + hydrostatic.c2 * zIJ) * zIJ;
             return -2 * coefficient * difference * gradientFactor * volumeJ;
         }
+    }
+
+    //- antuono: the correction -(<grad rho>_i + <grad rho>_j) . grad_i W_ij V_j, to add to rate()
+    template <int D>
+    Real gradientCorrection(const Real* gradRhoI, const Real* gradRhoJ, const Vec<D>& gradW, Real volumeJ) const {
+        const Eigen::Map<const Vec<D>> gi(gradRhoI), gj(gradRhoJ);
+        return -coefficient * (gi + gj).dot(gradW) * volumeJ;
     }
 };
 

@@ -19,6 +19,8 @@
 #include "physics/PressureGradient.hpp"
 #include "physics/SummationDensity.hpp"
 
+#include <Eigen/LU>
+
 #include <cstdint>
 #include <vector>
 
@@ -45,6 +47,7 @@ struct RatesInput {
     bool viscosity;  // artificial viscosity on
     ArtificialViscosity artificial;
     LaminarViscosity laminar;  // used by the laminar instantiation of the acceleration pass
+    const Real* densityGradient = nullptr;  // renormalised grad rho (antuono diffusion), D per particle
 };
 
 enum class ViscosityType { none, artificial, laminar };
@@ -126,6 +129,9 @@ void computeDensityRate(const RatesInput<D>& in, const DensityDiffusion<DT>& dif
                 const Real volumeJ = f.m[j] / f.rho[j];
                 drho += ContinuityDensity::rate<D>(rhoI, volumeJ, vIJ, gradW) +
                         diffusion.rate(rhoI, f.rho[j], volumeJ, F, in.up.dot(rIJ), hydrostatic);
+                if constexpr (DT == DensityDiffusionType::antuono)
+                    drho += diffusion.template gradientCorrection<D>(in.densityGradient + i * D,
+                                                                     in.densityGradient + j * D, gradW, volumeJ);
                 if (nf < C) {
                     list.fluidIndex[i * C + nf] = static_cast<std::int32_t>(j);
                     Eigen::Map<Vec<D>>(list.fluidGradW.data() + (i * C + nf) * D) = gradW;
@@ -147,6 +153,34 @@ void computeDensityRate(const RatesInput<D>& in, const DensityDiffusion<DT>& dif
         if (nf > C || ns > C) overflow = true;
     }
     list.overflow = overflow;
+}
+
+//- The renormalised density gradient of every fluid particle (fluid neighbours):
+//  <grad rho>_i = L_i sum_j (rho_j - rho_i) grad_i W_ij V_j, L_i = [sum_j r_ji (x) grad_i W_ij V_j]^-1.
+//  Where the matrix is near singular (a particle with few neighbours, e.g. in spray) L_i = I.
+template <int D, class Kernel>
+void computeRenormalisedDensityGradient(const RatesInput<D>& in, Real* gradient) {
+    const FluidArrays<D>& f = in.fluid;
+    using Mat = Eigen::Matrix<Real, D, D>;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < f.n; ++i) {
+        Mat M = Mat::Zero();
+        Vec<D> g = Vec<D>::Zero();
+        forEachNeighbour<D, Kernel>(
+            in, i,
+            [&](Label j, const Vec<D>& rIJ, Real, const Vec<D>& gradW) {
+                const Real volumeJ = f.m[j] / f.rho[j];
+                M -= volumeJ * rIJ * gradW.transpose();  // r_ji (x) grad W
+                g += ((f.rho[j] - f.rho[i]) * volumeJ) * gradW;
+            },
+            [&](const SolidNeighbours<D>&, Label, const Vec<D>&, Real, const Vec<D>&) {});
+        const Real det = M.determinant();
+        Eigen::Map<Vec<D>> out(gradient + i * D);
+        if (std::fabs(det) > 1e-3 * std::pow(M.norm() / std::sqrt(Real(D)), D) && std::fabs(det) > 0)
+            out = M.transpose().inverse() * g;
+        else
+            out = g;
+    }
 }
 
 //- Density of every fluid particle by (normalised) summation, into density; records the

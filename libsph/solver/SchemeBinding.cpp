@@ -26,6 +26,7 @@ decltype(auto) withDiffusion(DensityDiffusionType type, F&& f) {
     using T = DensityDiffusionType;
     if (type == T::none) return f(std::integral_constant<T, T::none>{});
     if (type == T::molteniColagrossi) return f(std::integral_constant<T, T::molteniColagrossi>{});
+    if (type == T::antuono) return f(std::integral_constant<T, T::antuono>{});
     return f(std::integral_constant<T, T::fourtakas>{});
 }
 
@@ -46,6 +47,7 @@ void Simulation<D>::bindScheme() {
     withKernel(scheme_.kernel, [&](auto kernel) {
         using K = decltype(kernel);
         kernelW_ = [k = KernelAt<K, D>(h_)](Real r) { return k.W(r); };
+        densityGradient_ = [](const RatesInput<D>& in, Real* out) { computeRenormalisedDensityGradient<D, K>(in, out); };
         densitySum_ = [](const RatesInput<D>& in, bool normalised, Real* rho, NeighbourList<D>& list) {
             computeDensitySum<D, K>(in, normalised, rho, list);
         };

@@ -182,7 +182,8 @@ void Simulation<D>::stateRates(const Real* y, Real* dydt) {
         sortedM_[k] = mass[i];
     }
     const FluidArrays<D> f{sortedX_.data(), sortedV_.data(), sortedRho_.data(), sortedP_.data(), sortedM_.data(), n};
-    const RatesInput<D> in = ratesInput(f);
+    RatesInput<D> in = ratesInput(f);
+    prepareDensityGradient(in);
     if (neighbours_.fluidCount.size() != n) neighbours_.resize(n, neighbours_.capacity);
     while (true) {
         densityRate_(in, sortedDrho_.data(), neighbours_);
@@ -278,7 +279,9 @@ void Simulation<D>::printHeader(const std::string& startName) const {
                 scheme_.laminar ? "laminar, nu" : "artificial, alpha",
                 scheme_.laminar ? nu_ : scheme_.viscosity ? scheme_.alpha : 0.0,
                 scheme_.diffusion == DensityDiffusionType::none ? "none"
-                : scheme_.diffusion == DensityDiffusionType::fourtakas ? "fourtakas" : "molteniColagrossi",
+                : scheme_.diffusion == DensityDiffusionType::fourtakas ? "fourtakas"
+                : scheme_.diffusion == DensityDiffusionType::antuono   ? "antuono"
+                                                                       : "molteniColagrossi",
                 scheme_.delta);
     std::printf("Integrator: %s\n", scheme_.arkode ? "arkode (SUNDIALS ERKStep, adaptive, order 4)"
                                                     : "kickDriftKick (Stormer-Verlet)");
@@ -333,13 +336,23 @@ RatesInput<D> Simulation<D>::ratesInput(const FluidArrays<D>& f) {
 }
 
 template <int D>
+void Simulation<D>::prepareDensityGradient(RatesInput<D>& in) {
+    if (scheme_.diffusion != DensityDiffusionType::antuono) return;
+    renormalisedGradient_.resize(in.fluid.n * D);
+    densityGradient_(in, renormalisedGradient_.data());
+    in.densityGradient = renormalisedGradient_.data();
+}
+
+template <int D>
 void Simulation<D>::evaluateDensityRate() {
     const std::size_t n = sets_[fluid_].size();
     if (neighbours_.fluidCount.size() != n) neighbours_.resize(n, neighbours_.capacity);
     using Density = SchemeSettings::Density;
+    RatesInput<D> in = ratesInput();
+    prepareDensityGradient(in);
     while (true) {
         if (scheme_.density == Density::continuity) {
-            densityRate_(ratesInput(), sets_[fluid_].data("densityRate"), neighbours_);
+            densityRate_(in, sets_[fluid_].data("densityRate"), neighbours_);
         } else {
             summedDensity_.resize(n);
             densitySum_(ratesInput(), false, summedDensity_.data(),

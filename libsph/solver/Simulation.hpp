@@ -88,6 +88,10 @@ private:
     std::function<void(const RatesInput<D>&, Real*, NeighbourList<D>&)> densityRate_;
     std::function<void(const RatesInput<D>&, bool, Real*, NeighbourList<D>&)> densitySum_;
     std::vector<Real> summedDensity_;
+    std::function<void(const RatesInput<D>&, Real*)> densityGradient_;
+    std::vector<Real> renormalisedGradient_;  // antuono diffusion
+    //- The renormalised density gradient, when the diffusion needs it
+    void prepareDensityGradient(RatesInput<D>& in);
     std::unique_ptr<ArkodeIntegrator> arkode_;
     std::vector<Real> sortedX_, sortedV_, sortedRho_, sortedP_, sortedM_, sortedA_, sortedDrho_;
     std::function<void(const RatesInput<D>&, const NeighbourList<D>&, Real*)> acceleration_;

@@ -24,6 +24,7 @@ SchemeSettings SchemeSettings::read(const Case& c) {
     const std::string type = diffusion.word("type");
     s.diffusion = type == "none"                ? DensityDiffusionType::none
                   : type == "molteniColagrossi" ? DensityDiffusionType::molteniColagrossi
+                  : type == "antuono"           ? DensityDiffusionType::antuono
                                                 : DensityDiffusionType::fourtakas;
     if (s.diffusion != DensityDiffusionType::none) s.delta = diffusion.scalar("delta");
     s.noSlip = d.subDict("wallBoundary").word("slip") == "noSlip";

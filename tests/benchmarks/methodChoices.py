@@ -29,6 +29,8 @@ variants = [
     ("DBC walls", {"sphSchemes": {"wallBoundary": "{type: dynamic}"}}),
     ("no diffusion", {"sphSchemes": {"densityDiffusion": "{type: none}"}}),
     ("Molteni-Colagrossi", {"sphSchemes": {"densityDiffusion": "{type: molteniColagrossi}"}}),
+    ("Antuono", {"sphSchemes": {"densityDiffusion": "{type: antuono}"}}),
+    ("arkode integrator", {"sphSchemes": {"integrator": "arkode"}}),
     ("squared p-gradient", {"sphSchemes": {"pressureGradient": "squared"}}),
     ("alpha 0.1", {"sphSchemes": {"viscosity": "{type: artificial, alpha: 0.1}"}}),
     ("Wendland C2, h = 2dx", {"sphSchemes": {"kernel": "wendlandC2", "hdx": "2.0"}}),

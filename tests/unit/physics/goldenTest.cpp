@@ -75,8 +75,11 @@ std::vector<Real> densityRates(Configuration& c) {
     diffusion.g = 9.81;
     diffusion.rho0 = c.L.rho0;
     diffusion.B = c.L.rho0 * 400 / 7;
-    std::vector<Real> r(c.L.set.size());
-    test::densityRate<K, DT>(c.input(), diffusion, r.data());
+    std::vector<Real> r(c.L.set.size()), gradient(2 * c.L.set.size());
+    RatesInput<2> in = c.input();
+    computeRenormalisedDensityGradient<2, K>(in, gradient.data());
+    in.densityGradient = gradient.data();
+    test::densityRate<K, DT>(in, diffusion, r.data());
     return r;
 }
 
@@ -93,6 +96,7 @@ void allVariants(Configuration& c, std::map<std::string, std::vector<Real>>& out
     out[k + ".densityRate.none"] = densityRates<K, DensityDiffusionType::none>(c);
     out[k + ".densityRate.molteniColagrossi"] = densityRates<K, DensityDiffusionType::molteniColagrossi>(c);
     out[k + ".densityRate.fourtakas"] = densityRates<K, DensityDiffusionType::fourtakas>(c);
+    out[k + ".densityRate.antuono"] = densityRates<K, DensityDiffusionType::antuono>(c);
     out[k + ".acceleration.symmetric.artificial"] =
         accelerations<K, PressureGradientForm::symmetric, ViscosityType::artificial>(c);
     out[k + ".acceleration.squared.artificial"] =

@@ -182,3 +182,31 @@ TEST(summationDensity, plainAndNormalisedOnALatticeAndAtItsEdge) {
         if (p.x() < L.dx && p.y() > 0.1 && p.y() < 0.2) EXPECT_LT(plain[i], 0.8 * L.rho0);  // truncated at the edge: 0.763 rho0
     }
 }
+
+TEST(densityDiffusion, antuonoVanishesForAnyLinearDensity) {
+    // rho = rho0 + G.x over the whole lattice, edges included: the renormalised gradient is
+    // G exactly, and the diffusion vanishes; Molteni-Colagrossi's does not near the edges
+    LatticeFluid L(30, 0.01, 1.3, CubicSpline::support);
+    const Vec<2> G(40, -25);
+    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.field("density").values[i] = L.rho0 + G.dot(L.x(i));
+    RatesInput<2> in = L.input();
+    std::vector<Real> gradient(2 * L.set.size());
+    computeRenormalisedDensityGradient<2, CubicSpline>(in, gradient.data());
+    for (std::size_t i = 0; i < L.set.size(); ++i)
+        EXPECT_NEAR((Eigen::Map<Vec<2>>(gradient.data() + 2 * i) - G).norm(), 0, 1e-9 * G.norm());
+    in.densityGradient = gradient.data();
+    DensityDiffusion<DensityDiffusionType::antuono> antuono;
+    antuono.coefficient = 0.1 * L.h * 20;
+    DensityDiffusion<DensityDiffusionType::molteniColagrossi> mc;
+    mc.coefficient = antuono.coefficient;
+    std::vector<Real> rateA(L.set.size()), rateMC(L.set.size());
+    test::densityRate<CubicSpline, DensityDiffusionType::antuono>(in, antuono, rateA.data());
+    test::densityRate<CubicSpline, DensityDiffusionType::molteniColagrossi>(in, mc, rateMC.data());
+    Real largestA = 0, largestMC = 0;
+    for (std::size_t i = 0; i < L.set.size(); ++i) {
+        largestA = std::max(largestA, std::fabs(rateA[i]));
+        largestMC = std::max(largestMC, std::fabs(rateMC[i]));
+    }
+    EXPECT_GT(largestMC, 1.0);
+    EXPECT_LT(largestA, 1e-9 * largestMC);
+}
