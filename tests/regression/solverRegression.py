@@ -9,6 +9,8 @@
   restart      a run restarted from a written time reproduces the next written state exactly
   interrupt    SIGINT writes the current state, exits 130, and the run continues from it
   blowUp       a violated limit stops the run with a message, exit 1, earlier states kept
+  hydrostatic3D  a still tank in 3D (dx = 0.05 m, 1 s): the same code in three dimensions,
+               probe pressures within 1% of rho0 g (H - z)
   arkode       the dam break (dx = 0.04 m) with the SUNDIALS integrator: front within 0.5%
                of the kick-drift-kick front at every write from T = 1 to 3
   poiseuille   start-up of a periodic channel flow (poiseuilleFlow, 20 particles across, to
@@ -132,6 +134,26 @@ def blow_up():
     c.clean()
 
 
+def hydrostatic3d():
+    c = Case(bindir, srcdir, "hydrostaticTank")  # replaced by a 3D box below
+    open(os.path.join(c.root, "system", "sphGenerateDict"), "w").write(
+        "dimension: 3\ndx: 0.05\ntank:\n  shape: {type: box, min: [0, 0, 0], max: [0.6, 0.4, 0.8]}\n"
+        "fluid:\n  - shape: {type: box, min: [0, 0, 0], max: [0.6, 0.4, 0.6]}\n")
+    open(os.path.join(c.root, "system", "sphSchemes"), "w").write("kernel: wendlandC2\nhdx: 1.5\n")
+    open(os.path.join(c.root, "system", "controlDict"), "w").write(
+        "endTime: 1\nwriteInterval: 0.5\nfunctions:\n  - {type: probes, points: [[0.3, 0.2, 0.1], [0.3, 0.2, 0.3]]}\n")
+    open(os.path.join(c.root, "constant", "fluidProperties"), "w").write("rho0: 1000\nc0: 24.3\ngravity: [0, 0, -9.81]\n")
+    c.run("sphGenerate")
+    c.run("sphSolve")
+    rows = np.loadtxt(os.path.join(c.root, "postProcessing", "probes", "0", "probes.dat"))
+    err = np.abs(rows[-1, 1:] / (1000 * 9.81 * (0.6 - np.array([0.1, 0.3]))) - 1).max()
+    report(failures, f"3D probe pressure within 1% of rho0 g (H - z) after 1 s ({100 * err:.2f}%)", err < 0.01)
+    x = c.read(c.times()[-1][1])["x"]
+    report(failures, "3D: no fluid particle through a wall", (x.min(axis=0) > 0).all() and (x[:, 0] < 0.6).all()
+           and (x[:, 1] < 0.4).all())
+    c.clean()
+
+
 def arkode():
     fronts = []
     for integrator in ("kickDriftKick", "arkode"):
@@ -171,7 +193,7 @@ def poiseuille():
     c.clean()
 
 
-{"arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
+{"hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up}[which]()
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
