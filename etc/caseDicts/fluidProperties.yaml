@@ -23,6 +23,11 @@ keys:
         keys:
           gamma: {type: scalar, range: "[1, inf)", default: 7, doc: polytropic exponent}
           backgroundPressure: {type: scalar, unit: Pa, default: 0, doc: pressure added to the equation of state}
+      idealGas:
+        doc: "p = (gamma - 1) rho e with the energy equation on; the fluid starts at rho0 and backgroundPressure (e = p / ((gamma - 1) rho)); no walls yet"
+        keys:
+          gamma: {type: scalar, range: "(1, inf)", default: 1.4, doc: ratio of specific heats}
+          backgroundPressure: {type: scalar, unit: Pa, range: "(0, inf)", required: true, doc: initial pressure of the gas}
       linear:
         doc: "p = c0^2 (rho - rho0) + backgroundPressure"
         keys:

@@ -25,6 +25,7 @@ template <int D>
 struct FluidArrays {
     const Real *x, *v, *rho, *p, *m;
     std::size_t n;
+    const Real* c = nullptr;  // speed of sound per particle (a gas); nullptr: the constant c0
 };
 
 template <int D>

@@ -1,5 +1,7 @@
 #include "generation/HydrostaticPressure.hpp"
 
+#include "core/Error.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -64,6 +66,20 @@ void setInitialPressure(const GenerationSpec<D>& spec, const std::vector<int>& r
     const Real pb = eos.backgroundPressure;
     const Real g = spec.gravity.norm();
     const Real cellVolume = std::pow(spec.dx(), D);
+    if (eos.gas()) {  // a gas starts at rho0 and the background pressure: e = p / ((gamma - 1) rho0)
+        for (auto& set : sets) {
+            if (set.kind() != SetKind::fluid)
+                fail("the idealGas equation of state runs without walls or bodies so far: remove the tank walls "
+                     "(or make their axes periodic) and the bodies");
+            Field& e = set.addField("internalEnergy", "J/kg", 1);
+            for (std::size_t i = 0; i < set.size(); ++i) {
+                set.field("pressure").values[i] = pb;
+                set.field("density").values[i] = eos.rho0;
+                e.values[i] = eos.gasEnergy(pb, eos.rho0);
+            }
+        }
+        return;
+    }
     auto setState = [&](ParticleSet& set, std::size_t i, Real p) {
         set.field("pressure").values[i] = p;
         set.field("density").values[i] = eos.density(p);

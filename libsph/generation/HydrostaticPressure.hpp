@@ -7,6 +7,7 @@
 //       walls/bodies: the nearest fluid particle f within (layers + 1) dx, continued
 //                     hydrostatically, p = p_f + rho0 g (z_f - z), at least pb; pb if none.
 //     Density is the equation of state's inverse of p, and mass rho dx^D (volume dx^D).
+//     An ideal gas starts at rho0 and backgroundPressure, with e = p / ((gamma - 1) rho0).
 
 #include "generation/GenerationSpec.hpp"
 #include "particles/ParticleSet.hpp"

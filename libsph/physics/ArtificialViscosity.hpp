@@ -3,7 +3,7 @@
 //     Monaghan's artificial viscosity (Monaghan 1992), acting on approaching pairs only:
 //       Pi_ij = (-alpha c mu_ij + beta mu_ij^2) / rho_ij   when v_ij . r_ij < 0, else 0
 //       mu_ij = h v_ij . r_ij / (r_ij^2 + 0.01 h^2)
-//     with c the speed of sound and rho_ij the mean density; dv_i/dt += -m_j Pi_ij grad_i W_ij.
+//     with c the speed of sound (c0, or the pair's mean for a gas) and rho_ij the mean density; dv_i/dt += -m_j Pi_ij grad_i W_ij.
 //     (sphSchemes: viscosity {type: artificial, alpha, beta})
 
 #include "core/Types.hpp"
@@ -15,10 +15,15 @@ struct ArtificialViscosity {
 
     template <int D>
     Real pi(const Vec<D>& vIJ, const Vec<D>& rIJ, Real r2, Real rhoI, Real rhoJ) const {
+        return pi<D>(vIJ, rIJ, r2, rhoI, rhoJ, c);
+    }
+    //- With the pair's mean speed of sound cIJ (a gas, whose speed of sound varies)
+    template <int D>
+    Real pi(const Vec<D>& vIJ, const Vec<D>& rIJ, Real r2, Real rhoI, Real rhoJ, Real cIJ) const {
         const Real vr = vIJ.dot(rIJ);
         if (vr >= 0) return 0;
         const Real mu = h * vr / (r2 + 0.01 * h * h);
-        return (-alpha * c * mu + beta * mu * mu) * 2 / (rhoI + rhoJ);
+        return (-alpha * cIJ * mu + beta * mu * mu) * 2 / (rhoI + rhoJ);
     }
 };
 

@@ -9,8 +9,9 @@ EquationOfState EquationOfState::fromProperties(const Dictionary& properties) {
     eos.rho0 = properties.scalar("rho0");
     eos.c0 = properties.scalar("c0");
     const Dictionary d = properties.subDict("equationOfState");
-    eos.type = d.word("type") == "linear" ? Type::linear : Type::tait;
-    if (eos.type == Type::tait) eos.gamma = d.scalar("gamma");
+    const std::string type = d.word("type");
+    eos.type = type == "linear" ? Type::linear : type == "idealGas" ? Type::idealGas : Type::tait;
+    if (eos.type != Type::linear) eos.gamma = d.scalar("gamma");
     eos.backgroundPressure = d.scalar("backgroundPressure");
     return eos;
 }

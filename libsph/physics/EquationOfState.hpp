@@ -1,12 +1,15 @@
 #pragma once
 // Description
 //     Equations of state of weakly compressible SPH, p(rho) and its inverse rho(p).
-//     Tait:   p = B ((rho/rho0)^gamma - 1) + pb,  B = rho0 c0^2 / gamma
-//     linear: p = c0^2 (rho - rho0) + pb
+//     Tait:      p = B ((rho/rho0)^gamma - 1) + pb,  B = rho0 c0^2 / gamma
+//     linear:    p = c0^2 (rho - rho0) + pb
+//     idealGas:  p = (gamma - 1) rho e, e the specific internal energy (energy equation on),
+//                speed of sound c = sqrt(gamma (gamma - 1) e)
 //     pb is the background pressure. Read from constant/fluidProperties (equationOfState).
 
 #include "core/Types.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sph {
@@ -14,12 +17,20 @@ namespace sph {
 class Dictionary;
 
 struct EquationOfState {
-    enum class Type { tait, linear } type = Type::tait;
+    enum class Type { tait, linear, idealGas } type = Type::tait;
     Real rho0 = 1000, c0 = 1, gamma = 7, backgroundPressure = 0;
 
     //- From constant/fluidProperties
     static EquationOfState fromProperties(const Dictionary& fluidProperties);
 
+    bool gas() const { return type == Type::idealGas; }
+    //- Pressure of an ideal gas of density rho and specific internal energy e
+    Real gasPressure(Real rho, Real e) const { return (gamma - 1) * rho * e; }
+    Real gasSoundSpeed(Real e) const { return std::sqrt(gamma * (gamma - 1) * std::max<Real>(e, 0)); }
+    //- Specific internal energy of an ideal gas at pressure p and density rho
+    Real gasEnergy(Real p, Real rho) const { return p / ((gamma - 1) * rho); }
+
+    //- Pressure of the liquid equations of state (Tait, linear)
     Real pressure(Real rho) const {
         if (type == Type::linear) return c0 * c0 * (rho - rho0) + backgroundPressure;
         const Real B = rho0 * c0 * c0 / gamma;

@@ -224,9 +224,14 @@ void computeDensitySum(const RatesInput<D>& in, bool normalised, Real* density, 
 
 //- dv / dt of every fluid particle: pressure gradient + viscosity + gravity, over the
 //  neighbours the density pass recorded. VT laminar uses in.laminar; artificial uses
-//  in.artificial when in.viscosity.
-template <int D, class Kernel, PressureGradientForm PG, ViscosityType VT = ViscosityType::artificial>
-void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, Real* acceleration) {
+//  in.artificial when in.viscosity. With Energy, also the energy equation
+//    de_i/dt = 1/2 sum_j m_j (s_ij + Pi_ij) v_ij . grad_i W_ij
+//  (s_ij the pressure-gradient factor), which with the momentum equation conserves
+//  kinetic + internal energy pair by pair.
+template <int D, class Kernel, PressureGradientForm PG, ViscosityType VT = ViscosityType::artificial,
+          bool Energy = false>
+void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, Real* acceleration,
+                         Real* energyRate = nullptr) {
     const FluidArrays<D>& f = in.fluid;
     const std::size_t C = list.capacity;
 #pragma omp parallel for schedule(static)
@@ -234,6 +239,7 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
         const Eigen::Map<const Vec<D>> xi(f.x + i * D), vi(f.v + i * D);
         const Real rhoI = f.rho[i], pI = f.p[i];
         Vec<D> a = in.gravity;
+        Real de = 0;
         for (std::int32_t k = 0; k < list.fluidCount[i]; ++k) {
             const std::size_t j = static_cast<std::size_t>(list.fluidIndex[i * C + k]);
             const Eigen::Map<const Vec<D>> gradW(list.fluidGradW.data() + (i * C + k) * D);
@@ -242,11 +248,13 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             if constexpr (VT == ViscosityType::artificial) {
                 if (in.viscosity) {
                     Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
-            in.grid->minimumImage(rIJ);
+                    in.grid->minimumImage(rIJ);
+                    const Real cIJ = f.c ? 0.5 * (f.c[i] + f.c[j]) : in.artificial.c;
                     s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval(), rIJ,
-                                                       rIJ.squaredNorm(), rhoI, rhoJ);
+                                                       rIJ.squaredNorm(), rhoI, rhoJ, cIJ);
                 }
             }
+            if constexpr (Energy) de += 0.5 * f.m[j] * s * (vi - Eigen::Map<const Vec<D>>(f.v + j * D)).dot(gradW);
             if constexpr (VT == ViscosityType::laminar) {
                 Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
             in.grid->minimumImage(rIJ);
@@ -281,6 +289,7 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             a -= (w.m[j] * s) * gradW;
         }
         Eigen::Map<Vec<D>>(acceleration + i * D) = a;
+        if constexpr (Energy) energyRate[i] = de;
     }
 }
 

@@ -73,12 +73,21 @@ void Simulation<D>::bindScheme() {
                 densityRate_ = [diffusion](const RatesInput<D>& in, Real* drho, NeighbourList<D>& list) {
                     computeDensityRate<D, K, DT>(in, diffusion, drho, list);
                 };
-                if (scheme_.laminar)
-                    acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a) {
+                const bool gas = eos_.gas();
+                if (scheme_.laminar && gas)
+                    acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a, Real* e) {
+                        computeAcceleration<D, K, PG, ViscosityType::laminar, true>(in, list, a, e);
+                    };
+                else if (scheme_.laminar)
+                    acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a, Real*) {
                         computeAcceleration<D, K, PG, ViscosityType::laminar>(in, list, a);
                     };
+                else if (gas)
+                    acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a, Real* e) {
+                        computeAcceleration<D, K, PG, ViscosityType::artificial, true>(in, list, a, e);
+                    };
                 else
-                    acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a) {
+                    acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a, Real*) {
                         computeAcceleration<D, K, PG, ViscosityType::artificial>(in, list, a);
                     };
             });

@@ -75,6 +75,15 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     bool haveAcceleration = true, present = true;
     ensureField(fluid, "acceleration", "m/s^2", D, haveAcceleration);
     ensureField(fluid, "densityRate", "kg/(m^3 s)", 1, present);
+    if (eos_.gas()) {
+        if (!fluid.hasField("internalEnergy"))
+            fail(c.timePath(start.name).string() + "/fluid.vtp has no internalEnergy, which the idealGas equation of "
+                 "state needs: regenerate with sphGenerate");
+        ensureField(fluid, "energyRate", "W/kg", 1, present);
+        haveAcceleration = haveAcceleration && present;
+        if (!solids_.empty()) fail(c.constant("fluidProperties").string() + ": the idealGas runs without walls or bodies so far");
+        if (scheme_.arkode) fail(c.system("sphSchemes").string() + ": 'integrator': arkode does not integrate the energy equation");
+    }
 
     // the domain: controlDict, else the one this run started with, else the particles' box grown
     auto& attributes = fluid.attributes();
@@ -134,8 +143,8 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
 
     if (control_.nThreads > 0) omp_set_num_threads(control_.nThreads);
     sortFluid();
+    updatePressure();  // recomputes the written pressure exactly; a gas's speed of sound
     if (!haveAcceleration) {
-        updatePressure();
         std::vector<Real> unused(fluid.size());
         std::swap(unused, fluid.field("densityRate").values);
         evaluateDensityRate();  // finds the neighbours; the rate itself is not applied
@@ -191,7 +200,7 @@ void Simulation<D>::stateRates(const Real* y, Real* dydt) {
         neighbours_.resize(n, neighbours_.capacity * 3 / 2 + 1);
     }
     for (std::size_t k = 0; k < solids_.size(); ++k) wallPressure_(f, k);
-    acceleration_(in, neighbours_, sortedA_.data());
+    acceleration_(in, neighbours_, sortedA_.data(), nullptr);
     std::copy(v, v + n * D, dydt);
     for (std::size_t k = 0; k < n; ++k) {
         const std::size_t i = static_cast<std::size_t>(order[k]);
@@ -310,6 +319,16 @@ void Simulation<D>::updatePressure() {
     const Real* rho = fluid.data("density");
     Real* p = fluid.data("pressure");
     const std::size_t n = fluid.size();
+    if (eos_.gas()) {
+        const Real* e = fluid.data("internalEnergy");
+        soundSpeed_.resize(n);
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            p[i] = eos_.gasPressure(rho[i], e[i]);
+            soundSpeed_[i] = eos_.gasSoundSpeed(e[i]);
+        }
+        return;
+    }
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) p[i] = eos_.pressure(rho[i]);
 }
@@ -318,7 +337,8 @@ template <int D>
 RatesInput<D> Simulation<D>::ratesInput() {
     ParticleSet& fluid = sets_[fluid_];
     return ratesInput(FluidArrays<D>{fluid.data("position"), fluid.data("velocity"), fluid.data("density"),
-                                     fluid.data("pressure"), fluid.data("mass"), fluid.size()});
+                                     fluid.data("pressure"), fluid.data("mass"), fluid.size(),
+                                     eos_.gas() ? soundSpeed_.data() : nullptr});
 }
 
 template <int D>
@@ -370,9 +390,21 @@ void Simulation<D>::evaluateAcceleration() {
     if (!scheme_.dynamicWalls)
         for (std::size_t k = 0; k < solids_.size(); ++k) wallPressure_(in.fluid, k);
     double t1 = now();
-    acceleration_(in, neighbours_, sets_[fluid_].data("acceleration"));
+    acceleration_(in, neighbours_, sets_[fluid_].data("acceleration"),
+                  eos_.gas() ? sets_[fluid_].data("energyRate") : nullptr);
     times_.wallPressure += t1 - t0;
     times_.acceleration += now() - t1;
+}
+
+template <int D>
+void Simulation<D>::kickEnergy(Real dt) {
+    if (!eos_.gas()) return;
+    ParticleSet& fluid = sets_[fluid_];
+    Real* e = fluid.data("internalEnergy");
+    const Real* de = fluid.data("energyRate");
+    const std::size_t n = fluid.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) e[i] += dt * de[i];
 }
 
 template <int D>
@@ -392,6 +424,7 @@ void Simulation<D>::step(Real dt) {
             }
             grid_.wrap(x + i * D);
         }
+        kickEnergy(half);
     }
     double t1 = now();
     sortFluid();
@@ -418,7 +451,9 @@ void Simulation<D>::step(Real dt) {
         const Real* a = fluid.data("acceleration");
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n * D; ++i) v[i] += half * a[i];
+        kickEnergy(half);
     }
+    if (eos_.gas()) updatePressure();
     time_ += dt;
     ++step_;
     checkState();
@@ -447,7 +482,9 @@ Real Simulation<D>::stableTimeStep() const {
         a2 = std::max(a2, Eigen::Map<const Vec<D>>(a + i * D).squaredNorm());
     }
     maxSpeed_ = std::sqrt(v2);
-    Real dt = control_.CFL * h_ / (eos_.c0 + std::sqrt(v2));
+    Real c = eos_.c0;
+    if (eos_.gas()) c = soundSpeed_.empty() ? 0 : *std::max_element(soundSpeed_.begin(), soundSpeed_.end());
+    Real dt = control_.CFL * h_ / (c + std::sqrt(v2));
     if (a2 > 0) dt = std::min(dt, scheme_.forceCoefficient * std::sqrt(h_ / std::sqrt(a2)));
     if (scheme_.laminar) dt = std::min(dt, scheme_.viscousCoefficient * h_ * h_ / nu_);
     if (control_.maxDeltaT) dt = std::min(dt, *control_.maxDeltaT);

@@ -66,6 +66,7 @@ private:
     Real arkodeStep(Real tStop);
     void evaluateAcceleration();
     void updatePressure();
+    void kickEnergy(Real dt);  // a gas: e += dt de/dt
     void checkState() const;
     void write(const std::string& name);
     void printHeader(const std::string& startName) const;
@@ -94,7 +95,8 @@ private:
     void prepareDensityGradient(RatesInput<D>& in);
     std::unique_ptr<ArkodeIntegrator> arkode_;
     std::vector<Real> sortedX_, sortedV_, sortedRho_, sortedP_, sortedM_, sortedA_, sortedDrho_;
-    std::function<void(const RatesInput<D>&, const NeighbourList<D>&, Real*)> acceleration_;
+    std::function<void(const RatesInput<D>&, const NeighbourList<D>&, Real*, Real*)> acceleration_;
+    std::vector<Real> soundSpeed_;  // a gas's speed of sound per fluid particle
     NeighbourList<D> neighbours_;
     std::function<Real(Real)> kernelW_;
     std::vector<std::unique_ptr<FunctionObject<D>>> functions_;

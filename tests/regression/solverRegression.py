@@ -11,6 +11,9 @@
   blowUp       a violated limit stops the run with a message, exit 1, earlier states kept
   hydrostatic3D  a still tank in 3D (dx = 0.05 m, 1 s): the same code in three dimensions,
                probe pressures within 1% of rho0 g (H - z)
+  gasEnergy    an ideal gas shear layer in a doubly periodic box (energy equation, strong
+               artificial viscosity, 1 s): kinetic + internal energy conserved within 0.1%,
+               momentum to round-off, kinetic energy turned into internal energy
   arkode       the dam break (dx = 0.04 m) with the SUNDIALS integrator: front within 0.5%
                of the kick-drift-kick front at every write from T = 1 to 3
   poiseuille   start-up of a periodic channel flow (poiseuilleFlow, 20 particles across, to
@@ -154,6 +157,33 @@ def hydrostatic3d():
     c.clean()
 
 
+def gas_energy():
+    c = Case(bindir, srcdir, "hydrostaticTank")  # replaced by a periodic gas box below
+    open(os.path.join(c.root, "system", "sphGenerateDict"), "w").write(
+        "dimension: 2\ndx: 0.02\ntank:\n  shape: {type: box, min: [0, 0], max: [1, 1]}\nperiodic: [x, y]\n"
+        "fluid:\n  - {name: upper, shape: {type: box, min: [0, 0.5], max: [1, 1]}, velocity: [0.3, 0]}\n"
+        "  - {name: lower, shape: {type: box, min: [0, 0], max: [1, 0.5]}, velocity: [-0.3, 0]}\n")
+    open(os.path.join(c.root, "system", "sphSchemes"), "w").write(
+        "densityDiffusion: {type: none}\nviscosity: {type: artificial, alpha: 1, beta: 1}\n")
+    open(os.path.join(c.root, "system", "controlDict"), "w").write("endTime: 1\nwriteInterval: 0.5\n")
+    open(os.path.join(c.root, "constant", "fluidProperties"), "w").write(
+        "rho0: 1\nc0: 1.18\nequationOfState: {type: idealGas, gamma: 1.4, backgroundPressure: 1}\ngravity: [0, 0]\n")
+    c.run("sphGenerate")
+    c.run("sphSolve")
+    states = [c.read(f) for _, f in c.times()]
+    def energies(d):
+        return (0.5 * d["mass"] * (d["velocity"] ** 2).sum(axis=1)).sum(), (d["mass"] * d["internalEnergy"]).sum()
+    K0, U0 = energies(states[0])
+    K1, U1 = energies(states[-1])
+    drift = abs((K1 + U1) - (K0 + U0)) / (K0 + U0)
+    report(failures, f"kinetic + internal energy conserved within 0.1% ({100 * drift:.3f}%)", drift < 1e-3)
+    report(failures, f"kinetic energy dissipated into internal ({K0:.4f} -> {K1:.4f} J, U +{U1 - U0:.4f} J)",
+           K1 < 0.9 * K0 and U1 > U0)
+    momentum = np.abs((states[-1]["mass"][:, None] * states[-1]["velocity"]).sum(axis=0)).max()
+    report(failures, f"momentum conserved ({momentum:.1e} kg m/s)", momentum < 1e-12)
+    c.clean()
+
+
 def arkode():
     fronts = []
     for integrator in ("kickDriftKick", "arkode"):
@@ -193,7 +223,7 @@ def poiseuille():
     c.clean()
 
 
-{"hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
+{"gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up}[which]()
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
