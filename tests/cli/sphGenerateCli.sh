@@ -54,5 +54,23 @@ check "Allrun runs sphGenerate into log.sphGenerate" "[ $rc -eq 0 ] && grep -q '
 ./Allrun > out 2>&1; rc=$?
 check "Allrun refuses to rerun over an existing log" "[ $rc -ne 0 ] && grep -q 'remove log.sphGenerate' out"
 
+# sphSolve's errors: no start time, a bad dictionary; nothing written on failure
+./Allclean
+sphSolve > out 2> err; rc=$?
+check "sphSolve without 0/ fails and says to run sphGenerate" "[ $rc -ne 0 ] && grep -q 'run sphGenerate first' err"
+sphGenerate > /dev/null
+cp system/sphSchemes schemes
+echo "kernal: cubicSpline" >> system/sphSchemes
+before=$(sum)
+sphSolve > out 2> err; rc=$?
+check "sphSolve: unknown scheme key names file, line and the closest key" "[ $rc -ne 0 ] && grep -q \"system/sphSchemes:4: 'kernal': unknown key; did you mean 'kernel'?\" err"
+check "sphSolve: nothing written on failure" "[ \"\$(sum)\" = \"$before\" ] && [ ! -d 0.02 ]"
+cp schemes system/sphSchemes
+sed -i 's/^endTime: .*/endTime: -1/' system/controlDict
+sphSolve > out 2> err; rc=$?
+check "sphSolve: endTime out of range" "[ $rc -ne 0 ] && grep -q \"'endTime': value -1 is out of range\" err"
+sphSolve -help > out; rc=$?
+check "sphSolve -help exits 0" "[ $rc -eq 0 ] && grep -q 'Ctrl-C writes the current state' out"
+
 echo "$failures failure(s)"
 [ $failures -eq 0 ]
