@@ -83,3 +83,9 @@ keys:
             fields: {type: wordList, default: [pressure], doc: "fluid fields to sample (pressure, density, velocity, ...)"}
             points: {type: vectorList, unit: m, required: true, doc: "the points [[x, y], ...]"}
             writeInterval: {type: scalar, unit: s, range: "(0, inf)", optional: true, doc: "simulated time between samples (absent - every step)"}
+        forces:
+          doc: "force and moment of the fluid on walls and bodies, pressure and viscous parts, to <name>.dat (N/m in 2D)"
+          keys:
+            name: {type: word, default: forces, doc: name of the output folder and file}
+            sets: {type: wordList, default: [], doc: "wall and body sets ([] - all of them)"}
+            writeInterval: {type: scalar, unit: s, range: "(0, inf)", optional: true, doc: "simulated time between samples (absent - every step)"}

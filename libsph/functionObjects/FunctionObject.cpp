@@ -1,6 +1,7 @@
 #include "functionObjects/FunctionObject.hpp"
 
 #include "dictionary/Dictionary.hpp"
+#include "functionObjects/Forces.hpp"
 #include "functionObjects/Probes.hpp"
 
 #include <set>
@@ -18,6 +19,7 @@ std::vector<std::unique_ptr<FunctionObject<D>>> makeFunctionObjects(const Case& 
             entry.error("name", "two function objects are named '" + entry.word("name") + "'");
         const std::string type = entry.word("type");
         if (type == "probes") objects.push_back(std::make_unique<Probes<D>>(entry, c, startTimeName, state));
+        if (type == "forces") objects.push_back(std::make_unique<Forces<D>>(entry, c, startTimeName, state));
     }
     return objects;
 }

@@ -7,6 +7,7 @@
 //     one line in makeFunctionObject (FunctionObject.cpp).
 
 #include "case/Case.hpp"
+#include "boundaries/SolidLoads.hpp"
 #include "core/Types.hpp"
 
 #include <memory>
@@ -30,6 +31,10 @@ public:
     virtual int components(const std::string& field, const std::string& where) const = 0;
     //- Whether x lies in the domain the particles may occupy
     virtual bool inDomain(const Vec<D>& x) const = 0;
+    //- The wall and body sets
+    virtual std::vector<std::string> solidNames() const = 0;
+    //- Force and moment of the fluid on a wall or body set (moment about its referencePoint)
+    virtual SolidLoads<D> solidLoads(const std::string& set) const = 0;
 };
 
 template <int D>

@@ -5,6 +5,7 @@
 //     Simulation, so that no choice is made per pair.
 
 #include "boundaries/DynamicBoundary.hpp"
+#include "boundaries/SolidLoads.hpp"
 #include "kernels/Kernels.hpp"
 #include "solver/Simulation.hpp"
 
@@ -61,6 +62,23 @@ void Simulation<D>::bindScheme() {
         };
         withPressureGradient(scheme_.pressureGradient, [&](auto pg) {
             constexpr PressureGradientForm PG = decltype(pg)::value;
+            solidLoads_ = [this](std::size_t k) {
+                ParticleSet& fluid = sets_[fluid_];
+                const ParticleSet& solid = sets_[solids_[k]];
+                const auto ref = solid.attributes().find("referencePoint");
+                Vec<D> reference = Vec<D>::Zero();
+                if (ref != solid.attributes().end() && ref->second.size() == D)
+                    for (int d = 0; d < D; ++d) reference[d] = ref->second[d];
+                const LaminarViscosity laminar{nu_, h_};
+                const bool viscous = scheme_.noSlip;
+                const FluidArrays<D> f{fluid.data("position"), fluid.data("velocity"), fluid.data("density"),
+                                       fluid.data("pressure"), fluid.data("mass"), fluid.size()};
+                // with arkode the fluid is not stored in cell order: no loads (refused at set-up)
+                return computeSolidLoads<D, K, PG>(grid_, fluidCells_.start(), f, solidCells_[k].cellOfParticle(),
+                                                   solidArrays(k), solid.data("mass"), h_,
+                                                   viscous && scheme_.viscosity ? &artificial_ : nullptr,
+                                                   viscous && scheme_.laminar ? &laminar : nullptr, reference);
+            };
             withDiffusion(scheme_.diffusion, [&](auto dt) {
                 constexpr DensityDiffusionType DT = decltype(dt)::value;
                 DensityDiffusion<DT> diffusion;

@@ -247,6 +247,21 @@ int Simulation<D>::components(const std::string& field, const std::string& where
 }
 
 template <int D>
+std::vector<std::string> Simulation<D>::solidNames() const {
+    std::vector<std::string> names;
+    for (const std::size_t k : solids_) names.push_back(sets_[k].name());
+    return names;
+}
+
+template <int D>
+SolidLoads<D> Simulation<D>::solidLoads(const std::string& set) const {
+    if (arkode_) fail("the forces function object needs the kickDriftKick integrator (the fluid in cell order)");
+    for (std::size_t k = 0; k < solids_.size(); ++k)
+        if (sets_[solids_[k]].name() == set) return solidLoads_(k);
+    fail("no wall or body set '" + set + "'");
+}
+
+template <int D>
 bool Simulation<D>::inDomain(const Vec<D>& x) const {
     return grid_.cellOf(x.data()) >= 0;
 }

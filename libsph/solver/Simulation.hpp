@@ -48,6 +48,8 @@ public:
     Real interpolate(const std::string& field, int component, const Vec<D>& x) const override;
     int components(const std::string& field, const std::string& where) const override;
     bool inDomain(const Vec<D>& x) const override;
+    std::vector<std::string> solidNames() const override;
+    SolidLoads<D> solidLoads(const std::string& set) const override;
     const ParticleSet& fluid() const { return sets_[fluid_]; }
     //- Fluid-fluid and fluid-solid pairs within the support in the last step (each counted
     //  once per fluid particle that sees it)
@@ -97,6 +99,7 @@ private:
     std::vector<Real> sortedX_, sortedV_, sortedRho_, sortedP_, sortedM_, sortedA_, sortedDrho_;
     std::function<void(const RatesInput<D>&, const NeighbourList<D>&, Real*, Real*)> acceleration_;
     std::vector<Real> soundSpeed_;  // a gas's speed of sound per fluid particle
+    std::function<SolidLoads<D>(std::size_t solid)> solidLoads_;
     NeighbourList<D> neighbours_;
     std::function<Real(Real)> kernelW_;
     std::vector<std::unique_ptr<FunctionObject<D>>> functions_;

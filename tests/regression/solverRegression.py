@@ -11,6 +11,9 @@
   blowUp       a violated limit stops the run with a message, exit 1, earlier states kept
   hydrostatic3D  a still tank in 3D (dx = 0.05 m, 1 s): the same code in three dimensions,
                probe pressures within 1% of rho0 g (H - z)
+  buoyancy     a block held in the still tank (dx = 0.05 m, 2 s): the forces function object
+               gives Archimedes' rho0 g V on the block within 2% and the whole column's weight
+               on the walls within 1%, no sideways force
   gasEnergy    an ideal gas shear layer in a doubly periodic box (energy equation, strong
                artificial viscosity, 1 s): kinetic + internal energy conserved within 0.1%,
                momentum to round-off, kinetic energy turned into internal energy
@@ -157,6 +160,27 @@ def hydrostatic3d():
     c.clean()
 
 
+def buoyancy():
+    c = Case(bindir, srcdir, "hydrostaticTank")
+    c.edit("system/sphGenerateDict", "dx", "0.05")
+    c.edit("system/sphGenerateDict", "bodies", "[{name: block, shape: {type: box, min: [0.8, 0.3], max: [1.2, 0.5]}}]")
+    c.edit("system/controlDict", "endTime", "2")
+    c.edit("system/controlDict", "writeInterval", "1")
+    c.edit("system/controlDict", "functions", "[{type: forces, writeInterval: 0.25}]")
+    c.run("sphGenerate")
+    c.run("sphSolve")
+    rows = np.loadtxt(os.path.join(c.root, "postProcessing", "forces", "0", "forces.dat"))
+    # columns: time, block Fp (2) Fv (2) M, walls Fp (2) Fv (2) M
+    archimedes, column = 1000 * 9.81 * 0.4 * 0.2, 1000 * 9.81 * 2 * 0.9
+    err_block = np.abs(rows[:, 2] / archimedes - 1).max()
+    err_walls = np.abs(-rows[:, 7] / column - 1).max()
+    report(failures, f"buoyancy of the block within 2% of rho0 g V = {archimedes:.1f} N/m ({100 * err_block:.2f}%)",
+           err_block < 0.02)
+    report(failures, f"walls carry the column's weight {column:.0f} N/m within 1% ({100 * err_walls:.2f}%)", err_walls < 0.01)
+    report(failures, "no sideways force on the block", np.abs(rows[:, 1]).max() < 1e-6 * archimedes)
+    c.clean()
+
+
 def gas_energy():
     c = Case(bindir, srcdir, "hydrostaticTank")  # replaced by a periodic gas box below
     open(os.path.join(c.root, "system", "sphGenerateDict"), "w").write(
@@ -223,7 +247,7 @@ def poiseuille():
     c.clean()
 
 
-{"gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
+{"buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up}[which]()
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
