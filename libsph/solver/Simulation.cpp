@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -119,6 +120,7 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     attributes["domainMin"] = std::vector<Real>(domain_.min.data(), domain_.min.data() + D);
     attributes["domainMax"] = std::vector<Real>(domain_.max.data(), domain_.max.data() + D);
 
+    readBodyMotions(c);
     const Real support = kernelSupport(scheme_.kernel) * h_;
     grid_ = CellGrid<D>::cover(domain_, 0.5 * support, 2, periodic);
     solidCells_.resize(solids_.size());
@@ -244,6 +246,50 @@ int Simulation<D>::components(const std::string& field, const std::string& where
         fail(where + ": the fluid has no field '" + field + "'; did you mean '" + closestMatch(field, names) + "'?");
     }
     return fluid.field(field).components;
+}
+
+template <int D>
+void Simulation<D>::readBodyMotions(const Case& c) {
+    moving_.assign(solids_.size(), false);
+    if (!std::filesystem::exists(c.constant("bodies"))) return;
+    const Dictionary dict = Dictionary::read(c.constant("bodies"), "bodies");
+    for (const Dictionary& body : dict.list("bodies")) {
+        const std::string name = body.word("name");
+        std::size_t k = 0;
+        while (k < solids_.size() && !(sets_[solids_[k]].name() == name && sets_[solids_[k]].kind() == SetKind::body)) ++k;
+        if (k == solids_.size()) {
+            std::vector<std::string> names;
+            for (const std::size_t s : solids_)
+                if (sets_[s].kind() == SetKind::body) names.push_back(sets_[s].name());
+            body.error("name", "no body '" + name + "' in the start time folder" +
+                                   (names.empty() ? std::string(" (it has none)") : "; did you mean '" + closestMatch(name, names) + "'?"));
+        }
+        const Dictionary motion = body.subDict("motion");
+        if (motion.word("type") == "constantVelocity") {
+            const Vec<D> v = motion.vector<D>("velocity");
+            ParticleSet& set = sets_[solids_[k]];
+            for (std::size_t i = 0; i < set.size(); ++i) set.vec<D>("velocity", i) = v;
+            moving_[k] = true;
+            if (scheme_.arkode) motion.error("type", "moving bodies need the kickDriftKick integrator");
+        }
+    }
+}
+
+template <int D>
+void Simulation<D>::moveBodies(Real dt) {
+    for (std::size_t k = 0; k < solids_.size(); ++k) {
+        if (!moving_[k]) continue;
+        ParticleSet& set = sets_[solids_[k]];
+        Real* x = set.data("position");
+        const Real* v = set.data("velocity");
+        for (std::size_t i = 0; i < set.size() * D; ++i) x[i] += dt * v[i];
+        if (auto ref = set.attributes().find("referencePoint"); ref != set.attributes().end() && set.size() > 0)
+            for (int d = 0; d < D; ++d) ref->second[d] += dt * v[d];  // a rigid translation
+        const long outside = solidCells_[k].build(grid_, x, set.size());
+        if (outside >= 0)
+            fail("body '" + set.name() + "' left the domain at t = " + std::to_string(time_) + " s: enlarge domain in system/controlDict");
+        set.reorder(solidCells_[k].order());
+    }
 }
 
 template <int D>
@@ -441,6 +487,7 @@ void Simulation<D>::step(Real dt) {
         }
         kickEnergy(half);
     }
+    moveBodies(dt);
     double t1 = now();
     sortFluid();
     double t2 = now();

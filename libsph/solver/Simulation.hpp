@@ -88,6 +88,9 @@ private:
     CellList<D> fluidCells_;
     std::vector<CellList<D>> solidCells_;
     std::vector<std::vector<Real>> viscousVelocity_;  // per solid set, see AdamiWall.hpp
+    std::vector<bool> moving_;                         // per solid set: prescribed motion
+    void readBodyMotions(const Case& c);
+    void moveBodies(Real dt);
     std::function<void(const RatesInput<D>&, Real*, NeighbourList<D>&)> densityRate_;
     std::function<void(const RatesInput<D>&, bool, Real*, NeighbourList<D>&)> densitySum_;
     std::vector<Real> summedDensity_;

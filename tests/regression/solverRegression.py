@@ -14,6 +14,9 @@
   buoyancy     a block held in the still tank (dx = 0.05 m, 2 s): the forces function object
                gives Archimedes' rho0 g V on the block within 2% and the whole column's weight
                on the walls within 1%, no sideways force
+  movingBody   the block of `buoyancy` driven down at 0.5 m/s (constant/bodies) for 0.2 s:
+               it moves rigidly by v t, the water resists (upward force above the static
+               buoyancy), and an unknown body name in constant/bodies is an error
   gasEnergy    an ideal gas shear layer in a doubly periodic box (energy equation, strong
                artificial viscosity, 1 s): kinetic + internal energy conserved within 0.1%,
                momentum to round-off, kinetic energy turned into internal energy
@@ -181,6 +184,35 @@ def buoyancy():
     c.clean()
 
 
+def moving_body():
+    c = Case(bindir, srcdir, "hydrostaticTank")
+    c.edit("system/sphGenerateDict", "dx", "0.05")
+    c.edit("system/sphGenerateDict", "bodies", "[{name: block, shape: {type: box, min: [0.8, 0.4], max: [1.2, 0.6]}}]")
+    c.edit("system/controlDict", "endTime", "0.2")
+    c.edit("system/controlDict", "writeInterval", "0.1")
+    c.edit("system/controlDict", "functions", "[{type: forces, sets: [block]}]")
+    open(os.path.join(c.root, "constant", "bodies"), "w").write(
+        "bodies:\n  - {name: blok, motion: {type: constantVelocity, velocity: [0, -0.5]}}\n")
+    c.run("sphGenerate")
+    r = c.run("sphSolve", check=False)
+    report(failures, "an unknown body in constant/bodies is an error naming the closest",
+           r.returncode == 1 and "did you mean 'block'?" in r.stderr and "constant/bodies:2" in r.stderr)
+    open(os.path.join(c.root, "constant", "bodies"), "w").write(
+        "bodies:\n  - {name: block, motion: {type: constantVelocity, velocity: [0, -0.5]}}\n")
+    c.run("sphSolve")
+    start, end = c.read("0/block.vtp"), c.read(c.times("block")[-1][1])
+    moved = np.sort(end["x"][:, 1]) - np.sort(start["x"][:, 1])
+    report(failures, f"the block moved rigidly by v t = -0.1 m ({moved.min():.6f}, {moved.max():.6f})",
+           np.abs(moved + 0.1).max() < 1e-9 and np.abs(np.sort(end["x"][:, 0]) - np.sort(start["x"][:, 0])).max() < 1e-12)
+    rows = np.loadtxt(os.path.join(c.root, "postProcessing", "forces", "0", "forces.dat"))
+    static = 1000 * 9.81 * 0.4 * 0.2
+    late = rows[rows[:, 0] > 0.1, 2].mean()
+    # held fixed the block feels 783-791 N/m at this resolution (see buoyancy)
+    report(failures, f"the water resists the descent: mean upward force {late:.0f} N/m > 1.03 x buoyancy {static:.0f}",
+           late > 1.03 * static)
+    c.clean()
+
+
 def gas_energy():
     c = Case(bindir, srcdir, "hydrostaticTank")  # replaced by a periodic gas box below
     open(os.path.join(c.root, "system", "sphGenerateDict"), "w").write(
@@ -247,7 +279,7 @@ def poiseuille():
     c.clean()
 
 
-{"buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
+{"movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up}[which]()
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
