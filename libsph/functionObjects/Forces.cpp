@@ -21,13 +21,8 @@ Forces<D>::Forces(const Dictionary& dict, const Case& c, const std::string& star
             dict.error("sets", "no wall or body set '" + s + "'" +
                                    (all.empty() ? std::string(" (the case has none)")
                                                 : "; did you mean '" + closestMatch(s, all) + "'?"));
-    if (dict.has("writeInterval")) interval_ = dict.scalar("writeInterval");
-    const auto folder = c.root() / "postProcessing" / name / startTimeName;
-    std::filesystem::create_directories(folder);
-    const auto file = folder / (name + ".dat");
-    out_.open(file);
-    if (!out_) fail("cannot write " + file.string());
-    out_.precision(10);
+    schedule_ = SampleSchedule(dict.has("writeInterval") ? dict.scalar("writeInterval") : 0);
+    out_ = openFunctionObjectFile(c, name, startTimeName);
     const char* axes = "xyz";
     out_ << "# Force and moment of the fluid on each set: pressure part Fp, viscous part Fv, moment M about its "
             "referencePoint\n# Time";
@@ -45,11 +40,7 @@ Forces<D>::Forces(const Dictionary& dict, const Case& c, const std::string& star
 template <int D>
 void Forces<D>::execute(const SimulationState<D>& state) {
     const Real t = state.time();
-    if (interval_ > 0) {
-        if (next_ < 0) next_ = std::floor(t / interval_ + 1e-9) * interval_;
-        if (t < next_ - 1e-9 * interval_) return;
-        while (next_ <= t + 1e-9 * interval_) next_ += interval_;
-    }
+    if (!schedule_.due(t)) return;
     out_ << t;
     for (const auto& s : sets_) {
         const SolidLoads<D> loads = state.solidLoads(s);

@@ -26,7 +26,7 @@ public:
 
 private:
     std::vector<std::string> sets_;
-    Real interval_ = 0, next_ = -1;
+    SampleSchedule schedule_;
     std::ofstream out_;
 };
 

@@ -4,9 +4,31 @@
 #include "functionObjects/Forces.hpp"
 #include "functionObjects/Probes.hpp"
 
+#include "core/Error.hpp"
+
+#include <cmath>
+#include <filesystem>
 #include <set>
 
 namespace sph {
+
+bool SampleSchedule::due(Real t) {
+    if (interval_ <= 0) return true;
+    if (next_ < 0) next_ = std::floor(t / interval_ + 1e-9) * interval_;
+    if (t < next_ - 1e-9 * interval_) return false;
+    while (next_ <= t + 1e-9 * interval_) next_ += interval_;
+    return true;
+}
+
+std::ofstream openFunctionObjectFile(const Case& c, const std::string& name, const std::string& startTimeName) {
+    const auto folder = c.root() / "postProcessing" / name / startTimeName;
+    std::filesystem::create_directories(folder);
+    const auto file = folder / (name + ".dat");
+    std::ofstream out(file);
+    if (!out) fail("cannot write " + file.string());
+    out.precision(10);
+    return out;
+}
 
 template <int D>
 std::vector<std::unique_ptr<FunctionObject<D>>> makeFunctionObjects(const Case& c, const std::string& startTimeName,

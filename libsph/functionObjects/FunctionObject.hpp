@@ -10,6 +10,7 @@
 #include "boundaries/SolidLoads.hpp"
 #include "core/Types.hpp"
 
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,6 +37,20 @@ public:
     //- Force and moment of the fluid on a wall or body set (moment about its referencePoint)
     virtual SolidLoads<D> solidLoads(const std::string& set) const = 0;
 };
+
+//- When a function object samples: every call (interval 0), or at the multiples of its
+//  writeInterval that a step reaches or passes
+class SampleSchedule {
+public:
+    explicit SampleSchedule(Real interval = 0) : interval_(interval) {}
+    bool due(Real t);
+
+private:
+    Real interval_, next_ = -1;
+};
+
+//- postProcessing/<name>/<startTime>/<name>.dat, opened for writing (the folders created)
+std::ofstream openFunctionObjectFile(const Case& c, const std::string& name, const std::string& startTimeName);
 
 template <int D>
 class FunctionObject {

@@ -20,13 +20,8 @@ Probes<D>::Probes(const Dictionary& dict, const Case& c, const std::string& star
     for (std::size_t k = 0; k < points_.size(); ++k)
         if (!state.inDomain(points_[k]))
             dict.error("points", "point " + std::to_string(k) + " lies outside the domain of the particles");
-    if (dict.has("writeInterval")) interval_ = dict.scalar("writeInterval");
-    const auto folder = c.root() / "postProcessing" / name / startTimeName;
-    std::filesystem::create_directories(folder);
-    const auto file = folder / (name + ".dat");
-    out_.open(file);
-    if (!out_) fail("cannot write " + file.string());
-    out_.precision(10);
+    schedule_ = SampleSchedule(dict.has("writeInterval") ? dict.scalar("writeInterval") : 0);
+    out_ = openFunctionObjectFile(c, name, startTimeName);
     for (std::size_t k = 0; k < points_.size(); ++k) {
         out_ << "# Probe " << k << " (";
         for (int d = 0; d < D; ++d) out_ << (d ? " " : "") << points_[k][d];
@@ -45,12 +40,7 @@ Probes<D>::Probes(const Dictionary& dict, const Case& c, const std::string& star
 template <int D>
 void Probes<D>::execute(const SimulationState<D>& state) {
     const Real t = state.time();
-    if (interval_ > 0) {
-        if (next_ < 0) next_ = std::floor(t / interval_ + 1e-9) * interval_;
-        if (t < next_ - 1e-9 * interval_) return;
-        next_ += interval_;
-        while (next_ <= t) next_ += interval_;
-    }
+    if (!schedule_.due(t)) return;
     out_ << t;
     for (const auto& p : points_)
         for (std::size_t f = 0; f < fields_.size(); ++f)

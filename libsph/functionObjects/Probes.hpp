@@ -28,7 +28,7 @@ private:
     std::vector<std::string> fields_;
     std::vector<int> components_;
     std::vector<Vec<D>> points_;
-    Real interval_ = 0, next_ = -1;
+    SampleSchedule schedule_;
     std::ofstream out_;
 };
 
