@@ -17,13 +17,14 @@ add_test(NAME readOutputWithVtkPython
 add_test(NAME dictionaryReferenceUpToDate
          COMMAND sh -c "SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphDictionaryDoc' | diff -u '${PROJECT_SOURCE_DIR}/etc/doc/dictionaries.md' - && echo up to date")
 
-# Every tutorial's dictionaries are valid and its particles generate (in a copy of the case)
+# Every tutorial's dictionaries are valid, its particles generate and the solver sets it up
+# (sphSolve -dryRun), in a copy of the case
 file(GLOB SPH_TUTORIALS LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/tutorials/*)
 foreach(tutorial ${SPH_TUTORIALS})
   if(EXISTS ${tutorial}/system/sphGenerateDict)
     get_filename_component(name ${tutorial} NAME)
-    add_test(NAME tutorial_${name}_generate
-             COMMAND sh -c "d=$(mktemp -d) && cp -r '${tutorial}/system' '${tutorial}/constant' \"$d\" && SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphGenerate' -case \"$d\"; s=$?; rm -rf \"$d\"; exit $s")
+    add_test(NAME tutorial_${name}_setup
+             COMMAND sh -c "d=$(mktemp -d) && cp -r '${tutorial}/system' '${tutorial}/constant' \"$d\" && SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphGenerate' -case \"$d\" && SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphSolve' -case \"$d\" -dryRun; s=$?; rm -rf \"$d\"; exit $s")
   endif()
 endforeach()
 

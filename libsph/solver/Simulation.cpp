@@ -667,15 +667,27 @@ int Simulation<D>::run() {
     return 0;
 }
 
-int runSolver(const Case& c) {
+namespace {
+template <int D>
+int runOrCheck(const Case& c, bool dryRun) {
+    Simulation<D> simulation(c);
+    if (dryRun) {
+        std::printf("Dry run: the case is set up; no step taken\n");
+        return 0;
+    }
+    return simulation.run();
+}
+}  // namespace
+
+int runSolver(const Case& c, bool dryRun) {
     // the dimension is that of the particle files of the start time
     const auto times = c.times();
     if (times.empty()) fail(c.root().string() + ": no time folder to start from: run sphGenerate first");
     const auto sets = readTimeFolder(c, times.front().name);
     switch (sets.front().dimension()) {
-        case 1: return Simulation<1>(c).run();
-        case 2: return Simulation<2>(c).run();
-        default: return Simulation<3>(c).run();
+        case 1: return runOrCheck<1>(c, dryRun);
+        case 2: return runOrCheck<2>(c, dryRun);
+        default: return runOrCheck<3>(c, dryRun);
     }
 }
 

@@ -125,7 +125,8 @@ private:
     long step_ = 0;
 };
 
-//- Run the solver on a case (dimension from its particle files); returns the exit status
-int runSolver(const Case& c);
+//- Run the solver on a case (dimension from its particle files); returns the exit status.
+//  dryRun: set the run up (every dictionary and the start state checked) and stop there
+int runSolver(const Case& c, bool dryRun = false);
 
 }  // namespace sph

@@ -15,14 +15,16 @@ int main(int argc, char** argv) {
                       "Runs the weakly compressible SPH solver on a case, from its start time folder to endTime.\n"
                       "Reads system/controlDict, system/sphSchemes and constant/fluidProperties\n"
                       "(every key: etc/doc/dictionaries.md, or -listKeys). Ctrl-C writes the current state.",
-                      {{"listKeys", "", "print the keys of the dictionaries sphSolve reads, and exit"}});
+                      {{"listKeys", "", "print the keys of the dictionaries sphSolve reads, and exit"},
+                       {"dryRun", "", "read and check the case and set the run up, then exit without a step"}});
     int status = 0;
     const int frame = sph::runApplication(args, argc, argv, [&](const sph::ArgList& a) {
         if (a.found("listKeys")) {
-            for (const char* d : {"controlDict", "sphSchemes", "fluidProperties"}) std::cout << sph::documentSchema(d);
+            for (const char* d : {"controlDict", "sphSchemes", "fluidProperties", "bodies"})
+                std::cout << sph::documentSchema(d);
             return;
         }
-        status = sph::runSolver(sph::Case(a.casePath()));
+        status = sph::runSolver(sph::Case(a.casePath()), a.found("dryRun"));
     });
     return frame != 0 ? frame : status;
 }
