@@ -150,7 +150,11 @@ std::vector<ParticleSet> generateParticles(const GenerationSpec<D>& spec) {
         sets.push_back(std::move(set));
     }
     setInitialPressure(spec, regionOf, sets);
-    for (auto& set : sets) set.attributes()["particleSpacing"] = {spec.dx()};
+    for (auto& set : sets) {
+        set.attributes()["particleSpacing"] = {spec.dx()};
+        if (spec.symmetry)
+            set.attributes()["symmetryPlane"] = {static_cast<Real>(spec.symmetry->axis), spec.symmetry->position};
+    }
     std::vector<Real> axes, lo, hi;
     for (int a = 0; a < D; ++a)
         if (spec.periodic[a]) {

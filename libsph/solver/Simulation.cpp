@@ -121,6 +121,11 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     attributes["domainMax"] = std::vector<Real>(domain_.max.data(), domain_.max.data() + D);
 
     readBodyMotions(c);
+    if (const auto sym = attributes.find("symmetryPlane"); sym != attributes.end() && sym->second.size() == 2) {
+        symmetryAxis_ = static_cast<int>(sym->second[0]);
+        symmetryPosition_ = sym->second[1];
+        if (scheme_.arkode) fail(c.system("sphSchemes").string() + ": 'integrator': arkode does not support the symmetry plane");
+    }
     const Real support = kernelSupport(scheme_.kernel) * h_;
     grid_ = CellGrid<D>::cover(domain_, 0.5 * support, 2, periodic);
     solidCells_.resize(solids_.size());
@@ -146,6 +151,7 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     if (control_.nThreads > 0) omp_set_num_threads(control_.nThreads);
     sortFluid();
     updatePressure();  // recomputes the written pressure exactly; a gas's speed of sound
+    buildMirrors();
     if (!haveAcceleration) {
         std::vector<Real> unused(fluid.size());
         std::swap(unused, fluid.field("densityRate").values);
@@ -413,7 +419,69 @@ RatesInput<D> Simulation<D>::ratesInput(const FluidArrays<D>& f) {
                              solid.data("density"), solid.data("pressure"), solid.data("mass"),
                              viscousVelocity_[k].data(), scheme_.noSlip});
     }
+    for (const Mirror& m : mirrors_)
+        in.solids.push_back({&m.cells.start(), m.x.data(), m.v.data(), m.rho.data(), m.p.data(), m.m.data(),
+                             m.viscous.data(), m.source < 0 || scheme_.noSlip});
     return in;
+}
+
+template <int D>
+void Simulation<D>::buildMirrors() {
+    mirrors_.clear();
+    if (symmetryAxis_ < 0) return;
+    const int a = symmetryAxis_;
+    const Real reach = kernelSupport(scheme_.kernel) * h_;
+    auto mirror = [&](long source, const ParticleSet& set, const Real* viscous) {
+        Mirror m;
+        m.source = source;
+        const Real* x = set.data("position");
+        for (std::size_t i = 0; i < set.size(); ++i)
+            if (x[i * D + a] - symmetryPosition_ < reach) m.of.push_back(i);
+        const std::size_t n = m.of.size();
+        std::vector<Real> images(n * D);
+        for (std::size_t k = 0; k < n; ++k)
+            for (int d = 0; d < D; ++d)
+                images[k * D + d] = d == a ? 2 * symmetryPosition_ - x[m.of[k] * D + d] : x[m.of[k] * D + d];
+        if (m.cells.build(grid_, images.data(), n) >= 0)
+            fail("the mirror images across the symmetry plane leave the domain: enlarge domain in system/controlDict");
+        std::vector<std::size_t> sorted(n);
+        for (std::size_t k = 0; k < n; ++k) sorted[k] = m.of[m.cells.order()[k]];
+        m.of.swap(sorted);
+        m.x.resize(n * D), m.v.resize(n * D), m.viscous.resize(n * D);
+        m.rho.resize(n), m.p.resize(n), m.m.resize(n);
+        const Real *v = set.data("velocity"), *mass = set.data("mass");
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t i = m.of[k];
+            for (int d = 0; d < D; ++d) {
+                const Real sign = d == a ? -1 : 1;
+                m.x[k * D + d] = d == a ? 2 * symmetryPosition_ - x[i * D + d] : x[i * D + d];
+                m.v[k * D + d] = sign * v[i * D + d];
+                m.viscous[k * D + d] = sign * (viscous ? viscous[i * D + d] : v[i * D + d]);
+            }
+            m.m[k] = mass[i];
+        }
+        mirrors_.push_back(std::move(m));
+    };
+    mirror(-1, sets_[fluid_], nullptr);
+    for (std::size_t k = 0; k < solids_.size(); ++k) mirror(static_cast<long>(k), sets_[solids_[k]], viscousVelocity_[k].data());
+    if (solids_.size() + mirrors_.size() > 8) fail("more than 8 wall, body and mirror sets");
+    refreshMirrors();
+}
+
+template <int D>
+void Simulation<D>::refreshMirrors() {
+    for (Mirror& m : mirrors_) {
+        const ParticleSet& set = m.source < 0 ? sets_[fluid_] : sets_[solids_[m.source]];
+        const Real *rho = set.data("density"), *p = set.data("pressure");
+        const Real* viscous = m.source < 0 ? nullptr : viscousVelocity_[m.source].data();
+        for (std::size_t k = 0; k < m.of.size(); ++k) {
+            m.rho[k] = rho[m.of[k]];
+            m.p[k] = p[m.of[k]];
+            if (viscous)
+                for (int d = 0; d < D; ++d)
+                    m.viscous[k * D + d] = (d == symmetryAxis_ ? -1 : 1) * viscous[m.of[k] * D + d];
+        }
+    }
 }
 
 template <int D>
@@ -450,6 +518,7 @@ void Simulation<D>::evaluateAcceleration() {
     double t0 = now();
     if (!scheme_.dynamicWalls)
         for (std::size_t k = 0; k < solids_.size(); ++k) wallPressure_(in.fluid, k);
+    refreshMirrors();
     double t1 = now();
     acceleration_(in, neighbours_, sets_[fluid_].data("acceleration"),
                   eos_.gas() ? sets_[fluid_].data("energyRate") : nullptr);
@@ -484,12 +553,17 @@ void Simulation<D>::step(Real dt) {
                 x[i * D + d] += dt * v[i * D + d];
             }
             grid_.wrap(x + i * D);
+            if (symmetryAxis_ >= 0 && x[i * D + symmetryAxis_] < symmetryPosition_) {  // specular reflection
+                x[i * D + symmetryAxis_] = 2 * symmetryPosition_ - x[i * D + symmetryAxis_];
+                v[i * D + symmetryAxis_] = -v[i * D + symmetryAxis_];
+            }
         }
         kickEnergy(half);
     }
     moveBodies(dt);
     double t1 = now();
     sortFluid();
+    buildMirrors();
     double t2 = now();
     evaluateDensityRate();
     if (scheme_.dynamicWalls) {

@@ -89,6 +89,21 @@ private:
     std::vector<CellList<D>> solidCells_;
     std::vector<std::vector<Real>> viscousVelocity_;  // per solid set, see AdamiWall.hpp
     std::vector<bool> moving_;                         // per solid set: prescribed motion
+    // Mirror images across the symmetry plane of the particles within a kernel support of
+    // it (the fluid's and each solid set's), rebuilt every step; the fluid sees them as
+    // solid neighbours, so the plane acts as a free-slip mirror. A fluid particle that
+    // drifts across the plane is reflected back (its image crossing the other way).
+    struct Mirror {
+        long source;  // -1: the fluid, else the solid set's index in solids_
+        std::vector<std::size_t> of;  // source particle of each image
+        std::vector<Real> x, v, rho, p, m, viscous;
+        CellList<D> cells;
+    };
+    std::vector<Mirror> mirrors_;
+    int symmetryAxis_ = -1;
+    Real symmetryPosition_ = 0;
+    void buildMirrors();
+    void refreshMirrors();
     void readBodyMotions(const Case& c);
     void moveBodies(Real dt);
     std::function<void(const RatesInput<D>&, Real*, NeighbourList<D>&)> densityRate_;

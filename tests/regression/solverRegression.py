@@ -17,6 +17,9 @@
   movingBody   the block of `buoyancy` driven down at 0.5 m/s (constant/bodies) for 0.2 s:
                it moves rigidly by v t, the water resists (upward force above the static
                buoyancy), and an unknown body name in constant/bodies is an error
+  symmetryPlane  a column collapsing both ways in the middle of a tank (dx = 0.04 m, 0.5 s),
+               run whole and as a half domain with the mirror plane: the same fronts and
+               heights to 0.1%, and no particle through the plane
   gasEnergy    an ideal gas shear layer in a doubly periodic box (energy equation, strong
                artificial viscosity, 1 s): kinetic + internal energy conserved within 0.1%,
                momentum to round-off, kinetic energy turned into internal energy
@@ -213,6 +216,29 @@ def moving_body():
     c.clean()
 
 
+def symmetry_plane():
+    results = []
+    for half in (False, True):
+        c = Case(bindir, srcdir, "damBreak")
+        text = ("dimension: 2\ndx: 0.04\ntank:\n  shape: {type: box, min: [0, 0], max: [4, 4]}\n"
+                "fluid:\n  - shape: {type: box, min: [1.5, 0], max: [2.5, 2]}\n")
+        if half:
+            text += "symmetryPlane: {axis: x, position: 2}\n"
+        open(os.path.join(c.root, "system", "sphGenerateDict"), "w").write(text)
+        c.edit("system/controlDict", "endTime", "0.5")
+        c.edit("system/controlDict", "writeInterval", "0.1")
+        c.run("sphGenerate")
+        c.run("sphSolve")
+        states = [c.read(f) for _, f in c.times()[1:]]
+        results.append([(d["x"][:, 0].max(), d["x"][:, 1].max(), d["x"][:, 0].min()) for d in states])
+        c.clean()
+    full, half = np.array(results[0]), np.array(results[1])
+    err = np.abs(half[:, :2] / full[:, :2] - 1).max()
+    report(failures, f"half domain with the mirror plane = whole domain: fronts and heights within 0.1% ({100 * err:.3f}%)",
+           err < 1e-3)
+    report(failures, "no particle through the symmetry plane", (half[:, 2] > 2).all())
+
+
 def gas_energy():
     c = Case(bindir, srcdir, "hydrostaticTank")  # replaced by a periodic gas box below
     open(os.path.join(c.root, "system", "sphGenerateDict"), "w").write(
@@ -279,7 +305,7 @@ def poiseuille():
     c.clean()
 
 
-{"movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
+{"symmetryPlane": symmetry_plane, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up}[which]()
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
