@@ -133,9 +133,10 @@ public:
                     fail(locate(file_, value[i], value, path + "[" + std::to_string(i) + "]") + ": expected a word");
         } else if (type == "vectorList") {
             if (!value.IsSequence()) bad("a list of vectors such as [[0, 0], [1, 0]]");
+            static const YAML::Node vectorSpec = YAML::Load("{type: vector}");
             for (std::size_t i = 0; i < value.size(); ++i) {
                 YAML::Node element = value[i];
-                check(element, YAML::Load("{type: vector}"), value, path + "[" + std::to_string(i) + "]");
+                check(element, vectorSpec, value, path + "[" + std::to_string(i) + "]");
             }
         } else if (type == "dict") {
             checkDict(value, spec["keys"], parent, path, {});

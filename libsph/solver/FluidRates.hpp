@@ -75,6 +75,24 @@ struct NeighbourList {
         fluidGradW.resize(n * capacity * D);
         solidGradW.resize(n * capacity * D);
     }
+    //- Record fluid neighbour j of particle i as its k-th (beyond capacity: counted only)
+    void addFluid(std::size_t i, std::size_t k, Label j, const Vec<D>& gradW) {
+        if (k >= capacity) return;
+        fluidIndex[i * capacity + k] = static_cast<std::int32_t>(j);
+        Eigen::Map<Vec<D>>(fluidGradW.data() + (i * capacity + k) * D) = gradW;
+    }
+    //- Record particle j of solid set `solid` as the k-th solid neighbour of i
+    void addSolid(std::size_t i, std::size_t k, long solid, Label j, const Vec<D>& gradW) {
+        if (k >= capacity) return;
+        solidIndex[i * capacity + k] = static_cast<std::int32_t>(j * 8 + solid);
+        Eigen::Map<Vec<D>>(solidGradW.data() + (i * capacity + k) * D) = gradW;
+    }
+    //- Close particle i's record; flags overflow when a count passed the capacity
+    bool finish(std::size_t i, std::size_t nf, std::size_t ns) {
+        fluidCount[i] = static_cast<std::int32_t>(nf);
+        solidCount[i] = static_cast<std::int32_t>(ns);
+        return nf > capacity || ns > capacity;
+    }
 };
 
 template <int D, class Kernel, class FluidPair, class SolidPair>
@@ -113,7 +131,6 @@ template <int D, class Kernel, DensityDiffusionType DT>
 void computeDensityRate(const RatesInput<D>& in, const DensityDiffusion<DT>& diffusion, Real* densityRate,
                         NeighbourList<D>& list) {
     const FluidArrays<D>& f = in.fluid;
-    const std::size_t C = list.capacity;
     bool overflow = false;
 #pragma omp parallel for schedule(static) reduction(|| : overflow)
     for (std::size_t i = 0; i < f.n; ++i) {
@@ -127,30 +144,22 @@ void computeDensityRate(const RatesInput<D>& in, const DensityDiffusion<DT>& dif
             [&](Label j, const Vec<D>& rIJ, Real F, const Vec<D>& gradW) {
                 const Vec<D> vIJ = vi - Eigen::Map<const Vec<D>>(f.v + j * D);
                 const Real volumeJ = f.m[j] / f.rho[j];
+                // the height difference only where the diffusion uses it (Fourtakas)
+                const Real zIJ = DT == DensityDiffusionType::fourtakas ? in.up.dot(rIJ) : Real(0);
                 drho += ContinuityDensity::rate<D>(rhoI, volumeJ, vIJ, gradW) +
-                        diffusion.rate(rhoI, f.rho[j], volumeJ, F, in.up.dot(rIJ), hydrostatic);
+                        diffusion.rate(rhoI, f.rho[j], volumeJ, F, zIJ, hydrostatic);
                 if constexpr (DT == DensityDiffusionType::antuono)
                     drho += diffusion.template gradientCorrection<D>(in.densityGradient + i * D,
                                                                      in.densityGradient + j * D, gradW, volumeJ);
-                if (nf < C) {
-                    list.fluidIndex[i * C + nf] = static_cast<std::int32_t>(j);
-                    Eigen::Map<Vec<D>>(list.fluidGradW.data() + (i * C + nf) * D) = gradW;
-                }
-                ++nf;
+                list.addFluid(i, nf++, j, gradW);
             },
             [&](const SolidNeighbours<D>& w, Label j, const Vec<D>&, Real, const Vec<D>& gradW) {
                 const Vec<D> vIJ = vi - Eigen::Map<const Vec<D>>(w.v + j * D);
                 drho += ContinuityDensity::rate<D>(rhoI, w.m[j] / w.rho[j], vIJ, gradW);
-                if (ns < C) {
-                    list.solidIndex[i * C + ns] = static_cast<std::int32_t>(j * 8 + (&w - in.solids.data()));
-                    Eigen::Map<Vec<D>>(list.solidGradW.data() + (i * C + ns) * D) = gradW;
-                }
-                ++ns;
+                list.addSolid(i, ns++, &w - in.solids.data(), j, gradW);
             });
         densityRate[i] = drho;
-        list.fluidCount[i] = static_cast<std::int32_t>(nf);
-        list.solidCount[i] = static_cast<std::int32_t>(ns);
-        if (nf > C || ns > C) overflow = true;
+        if (list.finish(i, nf, ns)) overflow = true;
     }
     list.overflow = overflow;
 }
@@ -188,7 +197,6 @@ void computeRenormalisedDensityGradient(const RatesInput<D>& in, Real* gradient)
 template <int D, class Kernel>
 void computeDensitySum(const RatesInput<D>& in, bool normalised, Real* density, NeighbourList<D>& list) {
     const FluidArrays<D>& f = in.fluid;
-    const std::size_t C = list.capacity;
     const KernelAt<Kernel, D> kernel(in.h);
     bool overflow = false;
 #pragma omp parallel for schedule(static) reduction(|| : overflow)
@@ -200,24 +208,14 @@ void computeDensitySum(const RatesInput<D>& in, bool normalised, Real* density, 
             in, i,
             [&](Label j, const Vec<D>& rIJ, Real, const Vec<D>& gradW) {
                 sum.add(f.m[j], f.rho[j], kernel.W(rIJ.norm()));
-                if (nf < C) {
-                    list.fluidIndex[i * C + nf] = static_cast<std::int32_t>(j);
-                    Eigen::Map<Vec<D>>(list.fluidGradW.data() + (i * C + nf) * D) = gradW;
-                }
-                ++nf;
+                list.addFluid(i, nf++, j, gradW);
             },
             [&](const SolidNeighbours<D>& w, Label j, const Vec<D>& rIJ, Real, const Vec<D>& gradW) {
                 sum.add(w.m[j], w.rho[j], kernel.W(rIJ.norm()));
-                if (ns < C) {
-                    list.solidIndex[i * C + ns] = static_cast<std::int32_t>(j * 8 + (&w - in.solids.data()));
-                    Eigen::Map<Vec<D>>(list.solidGradW.data() + (i * C + ns) * D) = gradW;
-                }
-                ++ns;
+                list.addSolid(i, ns++, &w - in.solids.data(), j, gradW);
             });
         density[i] = sum.density(normalised);
-        list.fluidCount[i] = static_cast<std::int32_t>(nf);
-        list.solidCount[i] = static_cast<std::int32_t>(ns);
-        if (nf > C || ns > C) overflow = true;
+        if (list.finish(i, nf, ns)) overflow = true;
     }
     list.overflow = overflow;
 }

@@ -73,7 +73,7 @@ void Simulation<D>::bindScheme() {
                 const bool viscous = scheme_.noSlip;
                 const FluidArrays<D> f{fluid.data("position"), fluid.data("velocity"), fluid.data("density"),
                                        fluid.data("pressure"), fluid.data("mass"), fluid.size()};
-                // with arkode the fluid is not stored in cell order: no loads (refused at set-up)
+                // (with arkode the fluid is not in cell order: Simulation::solidLoads refuses)
                 return computeSolidLoads<D, K, PG>(grid_, fluidCells_.start(), f, solidCells_[k].cellOfParticle(),
                                                    solidArrays(k), solid.data("mass"), h_,
                                                    viscous && scheme_.viscosity ? &artificial_ : nullptr,

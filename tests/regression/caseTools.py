@@ -31,6 +31,10 @@ class Case:
         text = pattern.sub(lambda m: line, text) if pattern.search(text) else text + line
         open(path, "w").write(text)
 
+    def write(self, dictionary, text):
+        """Replace a dictionary file (for cases built from scratch on a tutorial's copy)."""
+        open(os.path.join(self.root, dictionary), "w").write(text)
+
     def run(self, app, check=True, **kw):
         return subprocess.run([os.path.join(self.bin, app), "-case", self.root], check=check,
                               capture_output=True, text=True, **kw)

@@ -148,13 +148,13 @@ def blow_up():
 
 def hydrostatic3d():
     c = Case(bindir, srcdir, "hydrostaticTank")  # replaced by a 3D box below
-    open(os.path.join(c.root, "system", "sphGenerateDict"), "w").write(
+    c.write("system/sphGenerateDict",
         "dimension: 3\ndx: 0.05\ntank:\n  shape: {type: box, min: [0, 0, 0], max: [0.6, 0.4, 0.8]}\n"
         "fluid:\n  - shape: {type: box, min: [0, 0, 0], max: [0.6, 0.4, 0.6]}\n")
-    open(os.path.join(c.root, "system", "sphSchemes"), "w").write("kernel: wendlandC2\nhdx: 1.5\n")
-    open(os.path.join(c.root, "system", "controlDict"), "w").write(
+    c.write("system/sphSchemes", "kernel: wendlandC2\nhdx: 1.5\n")
+    c.write("system/controlDict",
         "endTime: 1\nwriteInterval: 0.5\nfunctions:\n  - {type: probes, points: [[0.3, 0.2, 0.1], [0.3, 0.2, 0.3]]}\n")
-    open(os.path.join(c.root, "constant", "fluidProperties"), "w").write("rho0: 1000\nc0: 24.3\ngravity: [0, 0, -9.81]\n")
+    c.write("constant/fluidProperties", "rho0: 1000\nc0: 24.3\ngravity: [0, 0, -9.81]\n")
     c.run("sphGenerate")
     c.run("sphSolve")
     rows = np.loadtxt(os.path.join(c.root, "postProcessing", "probes", "0", "probes.dat"))
@@ -194,13 +194,13 @@ def moving_body():
     c.edit("system/controlDict", "endTime", "0.2")
     c.edit("system/controlDict", "writeInterval", "0.1")
     c.edit("system/controlDict", "functions", "[{type: forces, sets: [block]}]")
-    open(os.path.join(c.root, "constant", "bodies"), "w").write(
+    c.write("constant/bodies",
         "bodies:\n  - {name: blok, motion: {type: constantVelocity, velocity: [0, -0.5]}}\n")
     c.run("sphGenerate")
     r = c.run("sphSolve", check=False)
     report(failures, "an unknown body in constant/bodies is an error naming the closest",
            r.returncode == 1 and "did you mean 'block'?" in r.stderr and "constant/bodies:2" in r.stderr)
-    open(os.path.join(c.root, "constant", "bodies"), "w").write(
+    c.write("constant/bodies",
         "bodies:\n  - {name: block, motion: {type: constantVelocity, velocity: [0, -0.5]}}\n")
     c.run("sphSolve")
     start, end = c.read("0/block.vtp"), c.read(c.times("block")[-1][1])
@@ -224,7 +224,7 @@ def symmetry_plane():
                 "fluid:\n  - shape: {type: box, min: [1.5, 0], max: [2.5, 2]}\n")
         if half:
             text += "symmetryPlane: {axis: x, position: 2}\n"
-        open(os.path.join(c.root, "system", "sphGenerateDict"), "w").write(text)
+        c.write("system/sphGenerateDict", text)
         c.edit("system/controlDict", "endTime", "0.5")
         c.edit("system/controlDict", "writeInterval", "0.1")
         c.run("sphGenerate")
@@ -241,14 +241,14 @@ def symmetry_plane():
 
 def gas_energy():
     c = Case(bindir, srcdir, "hydrostaticTank")  # replaced by a periodic gas box below
-    open(os.path.join(c.root, "system", "sphGenerateDict"), "w").write(
+    c.write("system/sphGenerateDict",
         "dimension: 2\ndx: 0.02\ntank:\n  shape: {type: box, min: [0, 0], max: [1, 1]}\nperiodic: [x, y]\n"
         "fluid:\n  - {name: upper, shape: {type: box, min: [0, 0.5], max: [1, 1]}, velocity: [0.3, 0]}\n"
         "  - {name: lower, shape: {type: box, min: [0, 0], max: [1, 0.5]}, velocity: [-0.3, 0]}\n")
-    open(os.path.join(c.root, "system", "sphSchemes"), "w").write(
+    c.write("system/sphSchemes",
         "densityDiffusion: {type: none}\nviscosity: {type: artificial, alpha: 1, beta: 1}\n")
-    open(os.path.join(c.root, "system", "controlDict"), "w").write("endTime: 1\nwriteInterval: 0.5\n")
-    open(os.path.join(c.root, "constant", "fluidProperties"), "w").write(
+    c.write("system/controlDict", "endTime: 1\nwriteInterval: 0.5\n")
+    c.write("constant/fluidProperties",
         "rho0: 1\nc0: 1.18\nequationOfState: {type: idealGas, gamma: 1.4, backgroundPressure: 1}\ngravity: [0, 0]\n")
     c.run("sphGenerate")
     c.run("sphSolve")
