@@ -89,3 +89,41 @@ keys:
             name: {type: word, default: forces, doc: name of the output folder and file}
             sets: {type: wordList, default: [], doc: "wall and body sets ([] - all of them)"}
             writeInterval: {type: scalar, unit: s, range: "(0, inf)", optional: true, doc: "simulated time between samples (absent - every step)"}
+        surfacePressure:
+          doc: >-
+            pressure at sensors on the surface of a body (or wall) that move with it, extrapolated
+            from the fluid as the wall boundary does, with each sensor's wetted state, to <name>.dat
+          keys:
+            name: {type: word, default: surfacePressure, doc: name of the output folder and file}
+            body: {type: word, required: true, doc: the body (or wall) set the sensors sit on}
+            points: {type: vectorList, unit: m, default: [], doc: "sensor points [[x, y], ...] on the surface, where they are in sphGenerateDict (at zero displacement)"}
+            lines:
+              type: list
+              default: []
+              doc: sensors spread evenly along straight faces (2D; in 3D along lines)
+              element:
+                type: dict
+                keys:
+                  from: {type: vector, unit: m, required: true, doc: first sensor (at zero displacement)}
+                  to: {type: vector, unit: m, required: true, doc: last sensor}
+                  n: {type: integer, range: "[2, 1000000]", required: true, doc: number of sensors from 'from' to 'to'}
+            arcs:
+              type: list
+              default: []
+              doc: sensors spread evenly along circular arcs (2D), angles counterclockwise from +x
+              element:
+                type: dict
+                keys:
+                  centre: {type: vector, unit: m, required: true, doc: centre of the circle (at zero displacement)}
+                  radius: {type: scalar, unit: m, range: "(0, inf)", required: true, doc: radius}
+                  from: {type: scalar, unit: deg, required: true, doc: angle of the first sensor}
+                  to: {type: scalar, unit: deg, required: true, doc: angle of the last sensor}
+                  n: {type: integer, range: "[2, 1000000]", required: true, doc: number of sensors}
+            wetThreshold:
+              type: scalar
+              range: "(0, 1)"
+              default: 0.15
+              doc: >-
+                a sensor is wetted where the fluid's kernel sum at it, sum_f V_f W, is at least this
+                (about 0.5 under a flat wetted surface); a dry sensor reads p = 0
+            writeInterval: {type: scalar, unit: s, range: "(0, inf)", optional: true, doc: "simulated time between samples (absent - every step)"}

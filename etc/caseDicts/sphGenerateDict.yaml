@@ -91,6 +91,16 @@ keys:
           unit: m
           optional: true
           doc: point the body's motion refers to (absent - the centroid of the shape)
+        particles:
+          type: word
+          choices: [conforming, lattice]
+          optional: true
+          doc: >-
+            how the body's particle layers are laid: conforming - rows parallel to the surface at
+            (k + 1/2) dx inside it, spaced about dx along it (2D; a smooth surface, so pressure on a
+            slanted face is free of the staircase's noise); lattice - the points of the fluid
+            lattice inside the body (a staircase on slanted faces). Absent - conforming in 2D,
+            lattice in 3D
   periodic:
     type: wordList
     default: []

@@ -3,6 +3,7 @@
 #include "dictionary/Dictionary.hpp"
 #include "functionObjects/Forces.hpp"
 #include "functionObjects/Probes.hpp"
+#include "functionObjects/SurfacePressure.hpp"
 
 #include "core/Error.hpp"
 
@@ -42,6 +43,8 @@ std::vector<std::unique_ptr<FunctionObject<D>>> makeFunctionObjects(const Case& 
         const std::string type = entry.word("type");
         if (type == "probes") objects.push_back(std::make_unique<Probes<D>>(entry, c, startTimeName, state));
         if (type == "forces") objects.push_back(std::make_unique<Forces<D>>(entry, c, startTimeName, state));
+        if (type == "surfacePressure")
+            objects.push_back(std::make_unique<SurfacePressure<D>>(entry, c, startTimeName, state));
     }
     return objects;
 }

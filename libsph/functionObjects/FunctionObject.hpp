@@ -36,6 +36,16 @@ public:
     virtual std::vector<std::string> solidNames() const = 0;
     //- Force and moment of the fluid on a wall or body set (moment about its referencePoint)
     virtual SolidLoads<D> solidLoads(const std::string& set) const = 0;
+    //- At a point x on the surface of a wall or body set: the pressure extrapolated from the
+    //  fluid as the wall boundary does it (AdamiWall.hpp, with gravity, body force and the
+    //  set's acceleration), and the fluid's kernel sum there, sum_f V_f W(x - x_f), which is
+    //  about 0.5 where fluid fills the half space in front of a flat surface and 0 where dry
+    struct SurfaceSample {
+        Real pressure = 0, kernelSum = 0;
+    };
+    virtual SurfaceSample sampleSurface(const std::string& set, const Vec<D>& x) const = 0;
+    //- How far a body set has moved since it was generated (zero for walls)
+    virtual Vec<D> displacement(const std::string& set) const = 0;
 };
 
 //- When a function object samples: every call (interval 0), or at the multiples of its

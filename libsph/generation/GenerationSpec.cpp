@@ -101,6 +101,9 @@ GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
         if (b.name == "fluid" || b.name == "walls") body.error("name", "'" + b.name + "' is the name of a particle set the generator makes; choose another");
         b.shape = readShape<D>(body, "shape", dx);
         b.referencePoint = body.has("referencePoint") ? body.vector<D>("referencePoint") : b.shape->centroid();
+        b.conforming = body.has("particles") ? body.word("particles") == "conforming" : D == 2;
+        if (b.conforming && b.shape->innerCurve(0.5 * dx, dx).empty())
+            body.error("particles", "conforming layers are available for 2D shapes only; use lattice");
         spec.bodies.push_back(std::move(b));
     }
 

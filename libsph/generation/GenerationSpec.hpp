@@ -38,6 +38,7 @@ struct BodyShape {
     std::string name, where;
     std::unique_ptr<Shape<D>> shape;
     Vec<D> referencePoint;
+    bool conforming = false;  // particle rows parallel to the surface (else the lattice)
 };
 
 struct SymmetryPlane {

@@ -97,14 +97,22 @@ template <int D>
 SetBuilder<D> buildBody(const GenerationSpec<D>& spec, const BodyShape<D>& body) {
     SetBuilder<D> particles;
     const Real thickness = spec.layers * spec.dx();
-    spec.lattice.forEach(body.shape->bounds(), [&](const Vec<D>& p) {
-        const Real d = body.shape->signedDistance(p);
-        if (d >= 0 || d < -thickness - 1e-9 * spec.dx() || !keptBySymmetry(spec, p)) return;
+    auto add = [&](const Vec<D>& p) {
+        if (!keptBySymmetry(spec, p)) return;
         if (spec.tank && !spec.tank->shape->inside(p) && !aboveOpenTop(*spec.tank, p))
             fail(body.where + ": body '" + body.name + "' reaches into the tank wall (" + spec.tank->where +
                  ") at " + formatPoint<D>(p));
         particles.add(p, Vec<D>::Zero(), body.shape->outwardNormal(p));
-    });
+    };
+    if (body.conforming) {
+        for (int layer = 0; layer < spec.layers; ++layer)
+            for (const Vec<D>& p : body.shape->innerCurve((layer + 0.5) * spec.dx(), spec.dx())) add(p);
+    } else {
+        spec.lattice.forEach(body.shape->bounds(), [&](const Vec<D>& p) {
+            const Real d = body.shape->signedDistance(p);
+            if (d < 0 && d >= -thickness - 1e-9 * spec.dx()) add(p);
+        });
+    }
     if (particles.position.empty())
         fail(body.where + ": body '" + body.name + "' holds no particles (is it on the removed side of the symmetry plane?)");
     return particles;
@@ -147,6 +155,7 @@ std::vector<ParticleSet> generateParticles(const GenerationSpec<D>& spec) {
     for (const auto& body : spec.bodies) {
         ParticleSet set = buildBody(spec, body).build(body.name, SetKind::body, mass);
         set.attributes()["referencePoint"] = std::vector<Real>(body.referencePoint.data(), body.referencePoint.data() + D);
+        set.attributes()["displacement"] = std::vector<Real>(D, 0.0);  // moved since generation
         sets.push_back(std::move(set));
     }
     setInitialPressure(spec, regionOf, sets);

@@ -4,6 +4,7 @@
 // Usage
 //     {type: box, min: [x, y], max: [x, y]}   corners [m]
 
+#include "geometry/Polygon.hpp"
 #include "geometry/Shape.hpp"
 
 namespace sph {
@@ -22,6 +23,14 @@ public:
     Real volume() const override { return (max_ - min_).prod(); }
     Real featureSize() const override { return (max_ - min_).minCoeff(); }
     Vec<D> centroid() const override { return 0.5 * (min_ + max_); }
+    std::vector<Vec<D>> innerCurve(Real depth, Real spacing) const override {
+        if constexpr (D == 2) {
+            return offsetPolygonPoints({min_, Vec<2>(max_.x(), min_.y()), max_, Vec<2>(min_.x(), max_.y())}, depth,
+                                       spacing);
+        } else {
+            return Shape<D>::innerCurve(depth, spacing);
+        }
+    }
 
 private:
     Vec<D> min_, max_;

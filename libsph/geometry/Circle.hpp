@@ -7,6 +7,7 @@
 #include "geometry/Shape.hpp"
 
 #include <cmath>
+#include <vector>
 
 namespace sph {
 
@@ -26,6 +27,22 @@ public:
     }
     Real featureSize() const override { return 2 * radius_; }
     Vec<D> centroid() const override { return centre_; }
+    //- A ring of radius R - depth, its points symmetric about the vertical through the centre
+    std::vector<Vec<D>> innerCurve(Real depth, Real spacing) const override {
+        if constexpr (D != 2) {
+            return Shape<D>::innerCurve(depth, spacing);
+        } else {
+            const Real r = radius_ - depth;
+            if (r <= 0) return {};
+            const long count = std::max<long>(1, std::lround(2 * M_PI * r / spacing));
+            std::vector<Vec<D>> points;
+            for (long k = 0; k < count; ++k) {
+                const Real a = 0.5 * M_PI + 2 * M_PI * (k + 0.5) / count;
+                points.push_back(centre_ + r * Vec<D>(std::cos(a), std::sin(a)));
+            }
+            return points;
+        }
+    }
 
 private:
     Vec<D> centre_;

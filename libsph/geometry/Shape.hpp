@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace sph {
 
@@ -32,6 +33,14 @@ public:
     //- Smallest extent of the shape: a particle spacing must resolve it
     virtual Real featureSize() const = 0;
     virtual Vec<D> centroid() const = 0;
+
+    //- Points spaced about `spacing` apart on the curve `depth` inside the surface (2D),
+    //  placed symmetrically along each face so that mirrored halves match; empty where the
+    //  shape offers no such curve (3D). Used for surface-conforming body particle layers.
+    virtual std::vector<Vec<D>> innerCurve(Real depth, Real spacing) const {
+        (void)depth, (void)spacing;
+        return {};
+    }
 
     bool inside(const Vec<D>& p) const { return signedDistance(p) < 0; }
     //- Unit normal of the nearest surface, pointing out of the shape

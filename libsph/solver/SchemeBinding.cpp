@@ -37,7 +37,7 @@ template <int D>
 SolidArrays<D> Simulation<D>::solidArrays(std::size_t k) {
     ParticleSet& solid = sets_[solids_[k]];
     return SolidArrays<D>{solid.data("position"), solid.data("velocity"), solid.data("density"),
-                          solid.data("pressure"), viscousVelocity_[k].data(), solid.size(), Vec<D>::Zero()};
+                          solid.data("pressure"), viscousVelocity_[k].data(), solid.size(), bodyAcceleration_[k]};
 }
 
 template <int D>

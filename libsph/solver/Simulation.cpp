@@ -257,6 +257,7 @@ int Simulation<D>::components(const std::string& field, const std::string& where
 template <int D>
 void Simulation<D>::readBodyMotions(const Case& c) {
     moving_.assign(solids_.size(), false);
+    bodyAcceleration_.assign(solids_.size(), Vec<D>::Zero());
     if (!std::filesystem::exists(c.constant("bodies"))) return;
     const Dictionary dict = Dictionary::read(c.constant("bodies"), "bodies");
     for (const Dictionary& body : dict.list("bodies")) {
@@ -289,8 +290,10 @@ void Simulation<D>::moveBodies(Real dt) {
         Real* x = set.data("position");
         const Real* v = set.data("velocity");
         for (std::size_t i = 0; i < set.size() * D; ++i) x[i] += dt * v[i];
-        if (auto ref = set.attributes().find("referencePoint"); ref != set.attributes().end() && set.size() > 0)
-            for (int d = 0; d < D; ++d) ref->second[d] += dt * v[d];  // a rigid translation
+        // a rigid translation of the reference point and of the body as a whole
+        for (const char* point : {"referencePoint", "displacement"})
+            if (auto ref = set.attributes().find(point); ref != set.attributes().end() && set.size() > 0)
+                for (int d = 0; d < D; ++d) ref->second[d] += dt * v[d];
         const long outside = solidCells_[k].build(grid_, x, set.size());
         if (outside >= 0)
             fail("body '" + set.name() + "' left the domain at t = " + std::to_string(time_) + " s: enlarge domain in system/controlDict");
@@ -319,26 +322,83 @@ bool Simulation<D>::inDomain(const Vec<D>& x) const {
 }
 
 template <int D>
-Real Simulation<D>::interpolate(const std::string& name, int component, const Vec<D>& x) const {
-    const ParticleSet& fluid = sets_[fluid_];
+template <class F>
+void Simulation<D>::forFluidNear(const Vec<D>& x, F&& f) const {
+    const Real support2 = std::pow(kernelSupport(scheme_.kernel) * h_, 2);
     const long cell = grid_.cellOf(x.data());
-    if (cell < 0) return std::nan("");
-    const Field& field = fluid.field(name);
-    const Real *px = fluid.data("position"), *m = fluid.data("mass"), *rho = fluid.data("density");
+    if (cell < 0) return;
+    const Real* px = sets_[fluid_].data("position");
     // with arkode the fluid keeps its order and the cells index it through order()
     const Label* order = arkode_ ? fluidCells_.order().data() : nullptr;
-    Real sum = 0, weight = 0;
     forNeighbourRanges<D>(grid_, fluidCells_.start(), cell, [&](Label begin, Label end) {
         for (Label k = begin; k < end; ++k) {
             const Label j = order ? order[k] : k;
             Vec<D> r = x - Eigen::Map<const Vec<D>>(px + j * D);
             grid_.minimumImage(r);
-            const Real w = kernelW_(r.norm()) * m[j] / rho[j];
-            sum += w * field.values[j * field.components + component];
-            weight += w;
+            if (r.squaredNorm() < support2) f(j, r, false);
         }
     });
+    for (const Mirror& m : mirrors_) {
+        if (m.source >= 0) continue;
+        forNeighbourRanges<D>(grid_, m.cells.start(), cell, [&](Label begin, Label end) {
+            for (Label k = begin; k < end; ++k) {
+                const Vec<D> r = x - Eigen::Map<const Vec<D>>(m.x.data() + k * D);
+                if (r.squaredNorm() < support2) f(static_cast<Label>(m.of[k]), r, true);
+            }
+        });
+    }
+}
+
+template <int D>
+Real Simulation<D>::interpolate(const std::string& name, int component, const Vec<D>& x) const {
+    const ParticleSet& fluid = sets_[fluid_];
+    const Field& field = fluid.field(name);
+    const Real *m = fluid.data("mass"), *rho = fluid.data("density");
+    // a vector's component normal to the symmetry plane changes sign in the mirror image
+    const bool odd = field.components == D && component == symmetryAxis_;
+    Real sum = 0, weight = 0;
+    forFluidNear(x, [&](Label j, const Vec<D>& r, bool mirrored) {
+        const Real w = kernelW_(r.norm()) * m[j] / rho[j];
+        sum += w * (mirrored && odd ? -1 : 1) * field.values[j * field.components + component];
+        weight += w;
+    });
     return weight > 0 ? sum / weight : std::nan("");
+}
+
+template <int D>
+std::size_t Simulation<D>::solidIndex(const std::string& set) const {
+    for (std::size_t k = 0; k < solids_.size(); ++k)
+        if (sets_[solids_[k]].name() == set) return k;
+    fail("no wall or body set '" + set + "'");
+}
+
+template <int D>
+typename SimulationState<D>::SurfaceSample Simulation<D>::sampleSurface(const std::string& set, const Vec<D>& x) const {
+    const std::size_t k = solidIndex(set);
+    const Vec<D> g = gravity_ + bodyForce_ - bodyAcceleration_[k];
+    const ParticleSet& fluid = sets_[fluid_];
+    const Real *m = fluid.data("mass"), *rho = fluid.data("density"), *p = fluid.data("pressure");
+    Real sumW = 0, sumPW = 0, sumVW = 0;
+    forFluidNear(x, [&](Label j, const Vec<D>& r, bool) {
+        const Real W = kernelW_(r.norm());
+        sumW += W;
+        sumPW += (p[j] + rho[j] * g.dot(r)) * W;
+        sumVW += m[j] / rho[j] * W;
+    });
+    typename SimulationState<D>::SurfaceSample sample;
+    sample.kernelSum = sumVW;
+    sample.pressure = sumW > 0 ? sumPW / sumW : eos_.backgroundPressure;
+    return sample;
+}
+
+template <int D>
+Vec<D> Simulation<D>::displacement(const std::string& set) const {
+    const ParticleSet& solid = sets_[solids_[solidIndex(set)]];
+    if (solid.kind() != SetKind::body) return Vec<D>::Zero();
+    const auto moved = solid.attributes().find("displacement");
+    if (moved == solid.attributes().end() || moved->second.size() != D)
+        fail("body '" + set + "' has no displacement attribute: regenerate the case with sphGenerate");
+    return Eigen::Map<const Vec<D>>(moved->second.data());
 }
 
 template <int D>

@@ -50,6 +50,8 @@ public:
     bool inDomain(const Vec<D>& x) const override;
     std::vector<std::string> solidNames() const override;
     SolidLoads<D> solidLoads(const std::string& set) const override;
+    typename SimulationState<D>::SurfaceSample sampleSurface(const std::string& set, const Vec<D>& x) const override;
+    Vec<D> displacement(const std::string& set) const override;
     const ParticleSet& fluid() const { return sets_[fluid_]; }
     //- Fluid-fluid and fluid-solid pairs within the support in the last step (each counted
     //  once per fluid particle that sees it)
@@ -89,6 +91,7 @@ private:
     std::vector<CellList<D>> solidCells_;
     std::vector<std::vector<Real>> viscousVelocity_;  // per solid set, see AdamiWall.hpp
     std::vector<bool> moving_;                         // per solid set: prescribed motion
+    std::vector<Vec<D>, Eigen::aligned_allocator<Vec<D>>> bodyAcceleration_;  // per solid set
     // Mirror images across the symmetry plane of the particles within a kernel support of
     // it (the fluid's and each solid set's), rebuilt every step; the fluid sees them as
     // solid neighbours, so the plane acts as a free-slip mirror. A fluid particle that
@@ -104,6 +107,12 @@ private:
     Real symmetryPosition_ = 0;
     void buildMirrors();
     void refreshMirrors();
+    std::size_t solidIndex(const std::string& set) const;
+    //- Calls f(j, r) for each fluid particle j within the kernel support of x, r = x - x_j
+    //  (nearest image), and for the mirror image of each fluid particle near the symmetry
+    //  plane, with mirrored = true and r from the image
+    template <class F>
+    void forFluidNear(const Vec<D>& x, F&& f) const;
     void readBodyMotions(const Case& c);
     void moveBodies(Real dt);
     std::function<void(const RatesInput<D>&, Real*, NeighbourList<D>&)> densityRate_;

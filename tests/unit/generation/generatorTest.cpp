@@ -3,6 +3,7 @@
 
 #include "../TempCase.hpp"
 #include "generation/ParticleGenerator.hpp"
+#include "geometry/Polygon.hpp"
 #include "kernels/Kernels.hpp"
 
 #include <gmock/gmock.h>
@@ -181,6 +182,7 @@ TEST(generator, symmetryPlaneKeepsThePositiveHalf) {
     const TempCase c(case2D("dx: 0.02\ntank:\n  shape: {type: box, min: [-1, 0], max: [1, 1]}\n"
                             "fluid:\n  - shape: {type: box, min: [-1, 0], max: [1, 0.5]}\n"
                             "bodies:\n  - name: wedge\n    shape: {type: wedge, keel: [0, 0.5], breadth: 0.4, deadrise: 30}\n"
+                            "    particles: lattice\n"
                             "symmetryPlane: {axis: x, position: 0}\n", "[0, 0]"));
     const auto sets = generate(c);
     EXPECT_EQ(set(sets, "fluid").size(), 50u * 25u);
@@ -189,6 +191,76 @@ TEST(generator, symmetryPlaneKeepsThePositiveHalf) {
     double minX = 1;
     for (std::size_t i = 0; i < set(sets, "wedge").size(); ++i) minX = std::min(minX, set(sets, "wedge").vec<2>("position", i).x());
     EXPECT_NEAR(minX, 0.01, 1e-12);  // half a spacing from the plane
+}
+
+// Conforming body layers: rows at (k + 1/2) dx inside the surface, spaced about dx along it
+TEST(generator, conformingWedgeLayersFollowTheSurface) {
+    const TempCase c(case2D("dx: 0.02\ntank:\n  shape: {type: box, min: [-1, 0], max: [1, 1]}\n"
+                            "fluid:\n  - shape: {type: box, min: [-1, 0], max: [1, 0.5]}\n"
+                            "bodies:\n  - name: wedge\n    shape: {type: wedge, keel: [0, 0.5], breadth: 0.4, deadrise: 30}\n"
+                            "symmetryPlane: {axis: x, position: 0}\n", "[0, 0]"));
+    const auto sets = generate(c);
+    const ParticleSet& wedge = set(sets, "wedge");
+    const Polygon shape(wedgeVertices(Vec<2>(0, 0.5), 0.4, 30));
+    const int layers = 3;  // cubic spline, h = 1.3 dx: support 2.6 dx
+    std::vector<int> perLayer(layers, 0);
+    for (std::size_t i = 0; i < wedge.size(); ++i) {
+        const Vec<2> p = wedge.vec<2>("position", i);
+        EXPECT_GT(p.x(), 0.0);
+        const double depth = -shape.signedDistance(p) / 0.02 - 0.5;
+        EXPECT_NEAR(depth, std::round(depth), 1e-9) << "particle " << i << " is not on a layer";
+        ASSERT_GE(std::lround(depth), 0);
+        ASSERT_LT(std::lround(depth), layers);
+        ++perLayer[std::lround(depth)];
+        EXPECT_NEAR(wedge.vec<2>("normal", i).norm(), 1.0, 1e-6);
+    }
+    // the outer row along the slanted face is spaced within 10% of dx
+    std::vector<Vec<2>> row;
+    for (std::size_t i = 0; i < wedge.size(); ++i) {
+        const Vec<2> p = wedge.vec<2>("position", i);
+        if (-shape.signedDistance(p) < 0.011 && std::fabs(wedge.vec<2>("normal", i).y()) < 0.99) row.push_back(p);
+    }
+    std::sort(row.begin(), row.end(), [](const Vec<2>& a, const Vec<2>& b) { return a.x() < b.x(); });
+    ASSERT_GT(row.size(), 5u);
+    for (std::size_t k = 1; k < row.size(); ++k) EXPECT_NEAR((row[k] - row[k - 1]).norm(), 0.02, 0.002);
+    // the first point is half a spacing up the face from the keel, so the row continues
+    // evenly through its mirror image
+    double nearest = 1;
+    for (std::size_t i = 0; i < wedge.size(); ++i) nearest = std::min(nearest, wedge.vec<2>("position", i).x());
+    EXPECT_NEAR(nearest, 0.01 * std::cos(M_PI / 6), 0.002);
+}
+
+TEST(generator, conformingBoxLayersAreTheLatticeOnes) {
+    auto positions = [](const std::string& particles) {
+        const TempCase c(case2D("dx: 0.05\ntank:\n  shape: {type: box, min: [0, 0], max: [2, 1]}\n"
+                                "fluid:\n  - shape: {type: box, min: [0, 0], max: [2, 0.9]}\n"
+                                "bodies:\n  - name: block\n    shape: {type: box, min: [0.8, 0.3], max: [1.2, 0.5]}\n"
+                                "    particles: " + particles + "\n", "[0, -9.81]"));
+        const auto sets = generate(c);
+        const ParticleSet& block = set(sets, "block");
+        std::vector<std::pair<long, long>> cells;
+        for (std::size_t i = 0; i < block.size(); ++i)
+            cells.emplace_back(std::lround(block.vec<2>("position", i).x() / 0.025), std::lround(block.vec<2>("position", i).y() / 0.025));
+        std::sort(cells.begin(), cells.end());
+        return cells;
+    };
+    EXPECT_EQ(positions("conforming"), positions("lattice"));
+}
+
+TEST(generator, conformingCircleRings) {
+    const TempCase c(case2D("dx: 0.01\ntank:\n  shape: {type: box, min: [0, 0], max: [1, 1]}\n"
+                            "fluid:\n  - shape: {type: box, min: [0, 0], max: [1, 0.5]}\n"
+                            "bodies:\n  - name: cylinder\n    shape: {type: circle, centre: [0.5, 0.75], radius: 0.2}\n",
+                            "[0, 0]"));
+    const auto sets = generate(c);
+    const ParticleSet& cylinder = set(sets, "cylinder");
+    std::size_t expected = 0;
+    for (int k = 0; k < 3; ++k) expected += std::lround(2 * M_PI * (0.2 - (k + 0.5) * 0.01) / 0.01);
+    EXPECT_EQ(cylinder.size(), expected);
+    for (std::size_t i = 0; i < cylinder.size(); ++i) {
+        const double depth = (0.2 - (cylinder.vec<2>("position", i) - Vec<2>(0.5, 0.75)).norm()) / 0.01 - 0.5;
+        EXPECT_NEAR(depth, std::round(depth), 1e-9);
+    }
 }
 
 TEST(generator, fluidOutsideTheTankIsAnError) {
