@@ -126,6 +126,7 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         symmetryPosition_ = sym->second[1];
         if (scheme_.arkode) fail(c.system("sphSchemes").string() + ": 'integrator': arkode does not support the symmetry plane");
     }
+    warnOfReflections(periodic, log);
     const Real support = kernelSupport(scheme_.kernel) * h_;
     grid_ = CellGrid<D>::cover(domain_, 0.5 * support, 2, periodic);
     solidCells_.resize(solids_.size());
@@ -279,6 +280,51 @@ void Simulation<D>::readBodyMotions(const Case& c) {
             moving_[k] = true;
             if (scheme_.arkode) motion.error("type", "moving bodies need the kickDriftKick integrator");
         }
+    }
+}
+
+template <int D>
+void Simulation<D>::warnOfReflections(const std::array<bool, D>& periodic, bool log) const {
+    // a pressure wave leaves a moving body at c0, and comes back from the far side of the
+    // water (the walls: every side of the fluid's bounding box but the free surface on top,
+    // the symmetry plane and periodic axes) after twice the distance over c0. The source is
+    // the body's part below the water's top at the start (a kernel support above it; for a
+    // body still above the water, its lowest part): an entering body's wetted part spreads
+    // more slowly than sound, so waves it sends later come back later still
+    const ParticleSet& fluid = sets_[fluid_];
+    if (fluid.size() == 0 || eos_.gas()) return;
+    BoundBox<D> water{fluid.vec<D>("position", 0), fluid.vec<D>("position", 0)};
+    for (std::size_t i = 0; i < fluid.size(); ++i) {
+        water.min = water.min.cwiseMin(fluid.vec<D>("position", i));
+        water.max = water.max.cwiseMax(fluid.vec<D>("position", i));
+    }
+    for (std::size_t k = 0; k < solids_.size(); ++k) {
+        const ParticleSet& body = sets_[solids_[k]];
+        if (!moving_[k] || body.size() == 0) continue;
+        // the source: the body's part in the water, or its lowest part when it is above it
+        Real lowest = HUGE_VAL;
+        for (std::size_t i = 0; i < body.size(); ++i) lowest = std::min(lowest, body.vec<D>("position", i)[D - 1]);
+        const Real level = std::max(lowest, water.max[D - 1]) + kernelSupport(scheme_.kernel) * h_;
+        BoundBox<D> box{Vec<D>::Constant(HUGE_VAL), Vec<D>::Constant(-HUGE_VAL)};
+        for (std::size_t i = 0; i < body.size(); ++i)
+            if (body.vec<D>("position", i)[D - 1] <= level) {
+                box.min = box.min.cwiseMin(body.vec<D>("position", i));
+                box.max = box.max.cwiseMax(body.vec<D>("position", i));
+            }
+        Real nearest = HUGE_VAL;
+        for (int a = 0; a < D; ++a) {
+            if (periodic[a]) continue;
+            if (a != symmetryAxis_) nearest = std::min(nearest, box.min[a] - water.min[a]);
+            if (a != D - 1 || D == 1) nearest = std::min(nearest, water.max[a] - box.max[a]);
+        }
+        if (!std::isfinite(nearest)) continue;
+        nearest = std::max<Real>(nearest, 0);
+        const Real back = time_ + 2 * nearest / eos_.c0;
+        if (log && back < control_.endTime)
+            std::printf("Warning: a pressure wave from body '%s' reflected by the wall %.3g m away comes back at "
+                        "t = %.4g s, before endTime %.4g s (c0 = %g m/s): enlarge the tank or end the run earlier "
+                        "if the body's loads matter after it\n",
+                        body.name().c_str(), nearest, back, control_.endTime, eos_.c0);
     }
 }
 

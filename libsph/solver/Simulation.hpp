@@ -28,6 +28,7 @@
 #include "solver/FluidRates.hpp"
 #include "solver/SolverSettings.hpp"
 
+#include <array>
 #include <functional>
 
 namespace sph {
@@ -114,6 +115,8 @@ private:
     template <class F>
     void forFluidNear(const Vec<D>& x, F&& f) const;
     void readBodyMotions(const Case& c);
+    //- Warn when a pressure wave from a moving body can come back from a wall before endTime
+    void warnOfReflections(const std::array<bool, D>& periodic, bool log) const;
     void moveBodies(Real dt);
     std::function<void(const RatesInput<D>&, Real*, NeighbourList<D>&)> densityRate_;
     std::function<void(const RatesInput<D>&, bool, Real*, NeighbourList<D>&)> densitySum_;

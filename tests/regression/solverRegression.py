@@ -25,6 +25,12 @@
                momentum to round-off, kinetic energy turned into internal energy
   arkode       the dam break (dx = 0.04 m) with the SUNDIALS integrator: front within 0.5%
                of the kick-drift-kick front at every write from T = 1 to 3
+  wedgeEntry   the wedgeEntry tutorial at dx = 0.005 m (half domain, 30 deg, V = 5 m/s, to
+               12 ms) through sphSlamLoads: C_F = F/(rho V^3 t) is constant in time (the means
+               over 4-8 ms and 8-12 ms agree within 10%) and within 10% of Zhao & Faltinsen's
+               14.139; the window-mean pressure profiles of the two halves collapse on x/(Vt)
+               (within 25% rms over 0.2 < x/(Vt) < 2; 19% measured); the spray root z_max/(Vt) within 15% of
+               0.4243; the solver warns of no reflection (the tank holds the waves to 12 ms)
   poiseuille   start-up of a periodic channel flow (poiseuilleFlow, 20 particles across, to
                0.3 s): velocity within 1% of u_max of the series solution at every write
 Usage: solverRegression.py <bin dir> <source dir> <test>
@@ -305,7 +311,47 @@ def poiseuille():
     c.clean()
 
 
-{"symmetryPlane": symmetry_plane, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
+def wedge_entry():
+    c = Case(bindir, srcdir, "wedgeEntry")
+    c.edit("system/sphGenerateDict", "dx", "0.005")
+    c.run("sphGenerate")
+    log = c.run("sphSolve").stdout
+    report(failures, "no reflection warning (the tank is sized for the run)", "Warning: a pressure wave" not in log)
+    folder = os.path.join(c.root, "postProcessing", "sphSlamLoads", "wedge")
+
+    def slam(window):
+        c.edit("system/slamLoadsDict", "window", window)
+        c.edit("system/slamLoadsDict", "plots", "false")
+        c.run("sphSlamLoads")
+        summary = {}
+        for line in open(os.path.join(folder, "summary.csv")).readlines()[1:]:
+            q, sim, ref, value, _ = line.strip().split(",")
+            summary[(q, ref)] = (float(sim), float(value))
+        profile = np.loadtxt(os.path.join(folder, "profileMean.csv"), delimiter=",", comments="#", skiprows=2)
+        return summary, profile
+
+    zf = "Zhao & Faltinsen 1993"
+    first, profile1 = slam("[0.004, 0.008]")
+    second, profile2 = slam("[0.008, 0.012]")
+    whole, _ = slam("[0.004, 0.012]")
+    cf1, cf2 = first[("C_F (window mean)", zf)][0], second[("C_F (window mean)", zf)][0]
+    cf, ref = whole[("C_F (window mean)", zf)]
+    report(failures, f"C_F constant in time: {cf1:.2f} (4-8 ms) and {cf2:.2f} (8-12 ms) within 10%",
+           abs(cf2 / cf1 - 1) < 0.10)
+    report(failures, f"C_F {cf:.2f} within 10% of Zhao & Faltinsen {ref}", abs(cf / ref - 1) < 0.10)
+    s = np.intersect1d(profile1[:, 0], profile2[:, 0])
+    s = s[(s > 0.2) & (s < 2.0)]
+    p1 = np.interp(s, profile1[:, 0], profile1[:, 1])
+    p2 = np.interp(s, profile2[:, 0], profile2[:, 1])
+    rms = np.sqrt(np.mean((p1 - p2) ** 2)) / np.mean(0.5 * (p1 + p2))
+    report(failures, f"pressure profiles of 4-8 ms and 8-12 ms collapse on x/(Vt): rms difference {100 * rms:.1f}% < 25%",
+           rms < 0.25)
+    z, zref = whole[("z_max/(V tau) (window-mean profile)", zf)]
+    report(failures, f"spray root z_max/(Vt) {z:.3f} within 15% of {zref}", abs(z / zref - 1) < 0.15)
+    c.clean()
+
+
+{"wedgeEntry": wedge_entry, "symmetryPlane": symmetry_plane, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up}[which]()
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)

@@ -1,0 +1,388 @@
+#include "postProcessing/SlamLoads.hpp"
+
+#include "case/ArgList.hpp"
+#include "core/EtcFiles.hpp"
+#include "core/Error.hpp"
+#include "dictionary/Dictionary.hpp"
+#include "generation/GenerationSpec.hpp"
+#include "geometry/Polygon.hpp"
+#include "postProcessing/FunctionObjectData.hpp"
+#include "postProcessing/SlammingTheory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+
+namespace sph {
+
+namespace {
+
+struct Stats {
+    Real mean = 0, sd = 0;
+    std::size_t n = 0;
+};
+
+Stats stats(const std::vector<Real>& v) {
+    Stats s;
+    s.n = v.size();
+    if (v.empty()) return s;
+    s.mean = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+    for (const Real x : v) s.sd += (x - s.mean) * (x - s.mean);
+    s.sd = std::sqrt(s.sd / v.size());
+    return s;
+}
+
+// One line of the summary: a simulated figure against a reference
+struct Comparison {
+    std::string quantity;
+    Real value;
+    std::string reference;
+    Real referenceValue;
+};
+
+std::ofstream openOutput(const std::filesystem::path& file) {
+    std::ofstream out(file);
+    if (!out) fail("cannot write " + file.string());
+    out.precision(8);
+    return out;
+}
+
+// The time ranges of -time, as [lo, hi] pairs
+std::vector<std::pair<Real, Real>> parseRanges(const std::string& spec) {
+    std::vector<std::pair<Real, Real>> ranges;
+    if (spec.empty()) return ranges;
+    std::stringstream items(spec);
+    std::string item;
+    auto number = [&](const std::string& s) {
+        char* end = nullptr;
+        const Real v = std::strtod(s.c_str(), &end);
+        if (s.empty() || *end != '\0') fail("-time '" + spec + "': '" + s + "' is not a time value");
+        return v;
+    };
+    while (std::getline(items, item, ',')) {
+        const auto colon = item.find(':');
+        if (colon == std::string::npos) fail("-time '" + spec + "': sphSlamLoads takes ranges a:b, :b or a:");
+        const std::string a = item.substr(0, colon), b = item.substr(colon + 1);
+        ranges.emplace_back(a.empty() ? -HUGE_VAL : number(a), b.empty() ? HUGE_VAL : number(b));
+    }
+    return ranges;
+}
+
+bool inRanges(const std::vector<std::pair<Real, Real>>& ranges, Real t) {
+    if (ranges.empty()) return true;
+    for (const auto& [lo, hi] : ranges)
+        if (t >= lo && t <= hi) return true;
+    return false;
+}
+
+}  // namespace
+
+std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& options) {
+    namespace fs = std::filesystem;
+    const Dictionary dict = Dictionary::read(c.system("slamLoadsDict"), "slamLoadsDict");
+    if (caseDimension(c) != 2) fail(c.system("sphGenerateDict").string() + ": sphSlamLoads reports on 2D sections");
+    const GenerationSpec<2> spec = GenerationSpec<2>::read(c);
+    const std::string bodyName = dict.word("body");
+    const BodyShape<2>* body = nullptr;
+    std::vector<std::string> names;
+    for (const auto& b : spec.bodies) {
+        names.push_back(b.name);
+        if (b.name == bodyName) body = &b;
+    }
+    if (!body)
+        dict.error("body", "no body '" + bodyName + "' in system/sphGenerateDict" +
+                               (names.empty() ? std::string(" (it has none)") : "; did you mean '" + closestMatch(bodyName, names) + "'?"));
+
+    // the body's velocity: constant/bodies
+    Vec<2> velocity = Vec<2>::Zero();
+    bool found = false;
+    const Dictionary bodies = Dictionary::read(c.constant("bodies"), "bodies");
+    for (const Dictionary& b : bodies.list("bodies")) {
+        if (b.word("name") != bodyName) continue;
+        const Dictionary motion = b.subDict("motion");
+        if (motion.word("type") != "constantVelocity")
+            motion.error("type", "sphSlamLoads reports on constant-velocity entries (constantVelocity)");
+        velocity = motion.vector<2>("velocity");
+        found = true;
+    }
+    if (!found) bodies.error("bodies", "no motion for body '" + bodyName + "': sphSlamLoads needs its entry velocity");
+    const Real V = -velocity.y();
+    if (!(V > 0) || std::fabs(velocity.x()) > 1e-9 * V)
+        fail(c.constant("bodies").string() + ": body '" + bodyName + "': sphSlamLoads reports on vertical entries "
+             "(velocity [0, -V], V > 0); the velocity is [" + std::to_string(velocity.x()) + ", " + std::to_string(velocity.y()) + "]");
+    const Real rho = spec.eos.rho0;
+
+    // calm free surface and first contact
+    Real surface = -HUGE_VAL;
+    for (const auto& region : spec.fluid) surface = std::max(surface, region.freeSurface.value_or(region.shape->bounds().max.y()));
+    const Real lowest = body->shape->bounds().min.y();
+    const Real t0 = (lowest - surface) / V;
+    const bool half = spec.symmetry && spec.symmetry->axis == 0 && body->shape->bounds().min.x() < spec.symmetry->position &&
+                      body->shape->bounds().max.x() > spec.symmetry->position;
+    const Real factor = half ? 2 : 1;
+
+    // the shape's theory
+    const std::string type = body->shape->type;
+    Real beta = 0, diameter = 0;
+    if (type == "wedge") {
+        const auto& v = dynamic_cast<const Polygon&>(*body->shape).vertices();
+        beta = std::atan2(v[1].y() - v[0].y(), v[1].x() - v[0].x());
+    } else if (type == "circle") {
+        diameter = body->shape->featureSize();
+    }
+
+    const auto ranges = parseRanges(options.timeRanges);
+    const FunctionObjectData forces = FunctionObjectData::read(c, dict.word("forces"), options.latestRunOnly);
+    const std::size_t fp = forces.column(bodyName + ":Fp_y"), fv = forces.column(bodyName + ":Fv_y");
+    std::vector<Real> time, force;
+    for (const auto& row : forces.rows)
+        if (row[0] - t0 > 0 && inRanges(ranges, row[0])) {
+            time.push_back(row[0]);
+            force.push_back(factor * (row[fp] + row[fv]));
+        }
+    if (time.size() < 2) fail(forces.source + ": fewer than two samples after first contact (t0 = " + std::to_string(t0) + " s)");
+    const Real tauEnd = time.back() - t0;
+    Real windowStart = t0 + 0.25 * tauEnd, windowEnd = time.back();
+    if (dict.has("window")) {
+        const auto w = dict.scalarList("window");
+        if (w.size() != 2 || !(w[1] > w[0])) dict.error("window", "expected [start, end] with end > start");
+        windowStart = w[0], windowEnd = w[1];
+        if (windowEnd <= t0 || windowStart > time.back())
+            dict.error("window", "the window lies outside the recorded time after first contact (" + std::to_string(t0) + " to " +
+                                     std::to_string(time.back()) + " s)");
+    }
+    auto inWindow = [&](Real t) { return t >= windowStart - 1e-12 && t <= windowEnd + 1e-12; };
+
+    const fs::path folder = c.root() / "postProcessing" / "sphSlamLoads" / bodyName;
+    fs::create_directories(folder);
+    std::vector<Comparison> summary;
+
+    // force history and coefficients
+    std::size_t peak = std::max_element(force.begin(), force.end()) - force.begin();
+    Real impulse = 0;
+    for (std::size_t k = 1; k < time.size(); ++k) impulse += 0.5 * (force[k] + force[k - 1]) * (time[k] - time[k - 1]);
+    // rise time: from 10% to 90% of the peak on the rising side
+    Real t10 = time.front(), t90 = time[peak];
+    for (std::size_t k = peak + 1; k-- > 0;)
+        if (force[k] <= 0.9 * force[peak]) { t90 = time[k]; break; }
+    for (std::size_t k = peak + 1; k-- > 0;)
+        if (force[k] <= 0.1 * force[peak]) { t10 = time[k]; break; }
+    std::vector<Real> coefficient, windowed;
+    {
+        std::ofstream out = openOutput(folder / "force.csv");
+        if (type == "wedge") {
+            out << "# force on the whole wedge against its motion [N/m]; C_F = F / (rho V^3 tau)\n"
+                << "time,tau,F,C_F,F_wagner,F_vonKarman" << (slamming::zhaoFaltinsen(beta) ? ",F_zhaoFaltinsen" : "") << "\n";
+        } else if (type == "circle") {
+            out << "# force on the whole cylinder against its motion [N/m]; Cs = F / (0.5 rho D V^2), d = V tau\n"
+                << "time,tau,F,Cs,Cs_vonKarman,Cs_wagner,Cs_campbellWeynberg\n";
+        } else {
+            out << "# force on the whole body against its motion [N/m]\ntime,tau,F\n";
+        }
+        for (std::size_t k = 0; k < time.size(); ++k) {
+            const Real tau = time[k] - t0;
+            out << time[k] << "," << tau << "," << force[k];
+            if (type == "wedge") {
+                const Real scale = rho * V * V * V * tau;
+                coefficient.push_back(force[k] / scale);
+                out << "," << coefficient.back() << "," << slamming::wagnerWedgeCF(beta) * scale << ","
+                    << slamming::vonKarmanWedgeCF(beta) * scale;
+                if (const auto zf = slamming::zhaoFaltinsen(beta)) out << "," << zf->CF * scale;
+            } else if (type == "circle") {
+                coefficient.push_back(force[k] / (0.5 * rho * diameter * V * V));
+                out << "," << coefficient.back() << "," << slamming::vonKarmanCylinderCs() << ","
+                    << slamming::wagnerCylinderCs() << "," << slamming::campbellWeynbergCs(V * tau / diameter);
+            }
+            out << "\n";
+            if (!coefficient.empty() && inWindow(time[k])) windowed.push_back(coefficient.back());
+        }
+    }
+    const Stats cf = stats(windowed);
+
+    // surface pressure
+    struct Profile {
+        std::vector<Real> sum;
+        std::vector<long> count;
+    } mean;
+    const Real bin = 0.05;
+    Real cpMax = NAN, sPeak = NAN, zPeak = NAN;
+    Stats sprayStats;
+    std::size_t sensorCount = 0;
+    Real sensorCpMax = NAN, sensorCpMaxTime = NAN;
+    if (dict.has("surfacePressure")) {
+        const FunctionObjectData data = FunctionObjectData::read(c, dict.word("surfacePressure"), options.latestRunOnly);
+        std::vector<Vec<2>> sensors;
+        for (const auto& line : data.header) {
+            Real x, y;
+            long k;
+            if (std::sscanf(line.c_str(), " Sensor %ld (%lf %lf)", &k, &x, &y) == 3) sensors.emplace_back(x, y);
+        }
+        sensorCount = sensors.size();
+        if (sensors.empty() || data.columns.size() != 3 + 2 * sensors.size())
+            fail(data.source + ": not the output of a 2D surfacePressure function object (sensor list and columns)");
+        const Real q = 0.5 * rho * V * V;
+        std::ofstream profiles = openOutput(folder / "profiles.csv"), spray = openOutput(folder / "sprayRoot.csv"),
+                      history = openOutput(folder / "sensors.csv");
+        profiles << "# Cp = p / (0.5 rho V^2) along the body against s = x / (V tau) at the profile times\ntime,tau,s,Cp,wet\n";
+        spray << "# the wetted sensor of highest pressure per sample: position, height above the calm surface over V tau\n"
+              << "time,tau,x,y,zOverVtau,Cp\n";
+        std::vector<Real> profileTimes;
+        if (dict.has("profileTimes")) {
+            profileTimes = dict.scalarList("profileTimes");
+        } else {
+            for (int k = 1; k <= 4; ++k) profileTimes.push_back(windowStart + (windowEnd - windowStart) * k / 4.0);
+        }
+        std::vector<long> profileRow(profileTimes.size(), -1);
+        for (std::size_t p = 0; p < profileTimes.size(); ++p) {
+            Real best = HUGE_VAL;
+            for (std::size_t r = 0; r < data.rows.size(); ++r)
+                if (std::fabs(data.rows[r][0] - profileTimes[p]) < best) best = std::fabs(data.rows[r][0] - profileTimes[p]), profileRow[p] = r;
+        }
+        // sensors shown in sensors.csv: six spread over those ever wetted
+        std::vector<std::size_t> everWet;
+        for (std::size_t k = 0; k < sensors.size(); ++k)
+            for (const auto& row : data.rows)
+                if (row[4 + 2 * k] > 0) { everWet.push_back(k); break; }
+        std::vector<std::size_t> shown;
+        for (int k = 0; k < 6 && !everWet.empty(); ++k) {
+            const std::size_t pick = everWet[std::min(everWet.size() - 1, std::size_t(k * (everWet.size() - 1) / 5.0 + 0.5))];
+            if (shown.empty() || shown.back() != pick) shown.push_back(pick);
+        }
+        history << "# Cp of selected sensors; sensor k at (x, y) of sphGenerateDict moves with the body\ntime,tau";
+        for (const std::size_t k : shown) history << ",Cp(" << k << ") at (" << sensors[k].x() << " " << sensors[k].y() << ")";
+        history << "\n";
+        std::vector<Real> sprayWindow;
+        for (std::size_t r = 0; r < data.rows.size(); ++r) {
+            const auto& row = data.rows[r];
+            const Real t = row[0], tau = t - t0;
+            if (tau <= 0 || !inRanges(ranges, t)) continue;
+            const Vec<2> moved(row[1], row[2]);
+            const Real axis = body->referencePoint.x() + moved.x();
+            long best = -1;
+            history << t << "," << tau;
+            for (const std::size_t k : shown) history << "," << row[3 + 2 * k] / q;
+            history << "\n";
+            for (std::size_t k = 0; k < sensors.size(); ++k) {
+                const Real p = row[3 + 2 * k];
+                const bool wet = row[4 + 2 * k] > 0;
+                const Vec<2> x = sensors[k] + moved;
+                const Real s = std::fabs(x.x() - axis) / (V * tau);
+                if (wet && (best < 0 || p > row[3 + 2 * best])) best = static_cast<long>(k);
+                if (wet && (std::isnan(sensorCpMax) || p / q > sensorCpMax)) sensorCpMax = p / q, sensorCpMaxTime = t;
+                if (inWindow(t)) {
+                    const std::size_t b = static_cast<std::size_t>(s / bin);
+                    if (b >= mean.sum.size()) mean.sum.resize(b + 1, 0), mean.count.resize(b + 1, 0);
+                    mean.sum[b] += wet ? p / q : 0;
+                    ++mean.count[b];
+                }
+                for (std::size_t pt = 0; pt < profileTimes.size(); ++pt)
+                    if (profileRow[pt] == static_cast<long>(r)) profiles << t << "," << tau << "," << s << "," << p / q << "," << wet << "\n";
+            }
+            if (best >= 0) {
+                const Vec<2> x = sensors[best] + moved;
+                const Real zeta = (x.y() - surface) / (V * tau);
+                spray << t << "," << tau << "," << x.x() << "," << x.y() << "," << zeta << "," << row[3 + 2 * best] / q << "\n";
+                if (inWindow(t)) sprayWindow.push_back(zeta);
+            }
+        }
+        sprayStats = stats(sprayWindow);
+        std::ofstream meanOut = openOutput(folder / "profileMean.csv");
+        meanOut << "# Cp averaged over the window " << windowStart << " to " << windowEnd
+                << " s in bins of s = x / (V tau) (dry sensors count as 0)\ns,Cp,samples\n";
+        std::size_t peakBin = 0;
+        for (std::size_t b = 0; b < mean.sum.size(); ++b) {
+            if (mean.count[b] == 0) continue;
+            const Real cp = mean.sum[b] / mean.count[b];
+            meanOut << (b + 0.5) * bin << "," << cp << "," << mean.count[b] << "\n";
+            if (std::isnan(cpMax) || cp > cpMax) cpMax = cp, peakBin = b;
+        }
+        if (!std::isnan(cpMax)) {
+            sPeak = (peakBin + 0.5) * bin;
+            // height of the peak: the sensors' mean height over V tau in that bin (wedge: s tan beta - 1)
+            if (type == "wedge") zPeak = sPeak * std::tan(beta) - 1;
+        }
+    }
+
+    // summary
+    auto add = [&](const std::string& quantity, Real value, const std::string& reference, Real referenceValue) {
+        summary.push_back({quantity, value, reference, referenceValue});
+    };
+    if (type == "wedge") {
+        add("C_F (window mean)", cf.mean, "Wagner 1932", slamming::wagnerWedgeCF(beta));
+        add("C_F (window mean)", cf.mean, "von Karman 1929", slamming::vonKarmanWedgeCF(beta));
+        if (!std::isnan(cpMax)) add("Cp_max (window-mean profile)", cpMax, "Wagner 1932", slamming::wagnerWedgeCpMax(beta));
+        if (!std::isnan(zPeak)) add("z_max/(V tau) (window-mean profile)", zPeak, "Wagner 1932", slamming::wagnerWedgeZMax());
+        if (const auto zf = slamming::zhaoFaltinsen(beta)) {
+            add("C_F (window mean)", cf.mean, "Zhao & Faltinsen 1993", zf->CF);
+            if (!std::isnan(cpMax)) add("Cp_max (window-mean profile)", cpMax, "Zhao & Faltinsen 1993", zf->CpMax);
+            if (!std::isnan(zPeak)) add("z_max/(V tau) (window-mean profile)", zPeak, "Zhao & Faltinsen 1993", zf->zMax);
+            if (sprayStats.n) add("z_max/(V tau) (spray root per sample; window mean)", sprayStats.mean, "Zhao & Faltinsen 1993", zf->zMax);
+        }
+    } else if (type == "circle") {
+        const Real d = V * (windowEnd - t0) / diameter;
+        add("Cs (window mean)", cf.mean, "von Karman 1929", slamming::vonKarmanCylinderCs());
+        add("Cs (window mean)", cf.mean, "Wagner 1932", slamming::wagnerCylinderCs());
+        add("Cs (window mean)", cf.mean, "Campbell & Weynberg 1980 (window middle)",
+            slamming::campbellWeynbergCs(0.5 * (V * (windowStart - t0) / diameter + d)));
+    }
+    {
+        std::ofstream out = openOutput(folder / "summary.csv");
+        out << "quantity,simulation,reference,referenceValue,differencePercent\n";
+        for (const auto& s : summary)
+            out << s.quantity << "," << s.value << "," << s.reference << "," << s.referenceValue << ","
+                << 100 * (s.value / s.referenceValue - 1) << "\n";
+    }
+    std::ostringstream text;
+    char line[512];
+    std::snprintf(line, sizeof line, "sphSlamLoads: body '%s' (%s%s), V = %g m/s, rho = %g kg/m^3, first contact t0 = %g s%s\n",
+                  bodyName.c_str(), type.c_str(),
+                  type == "wedge" ? (", deadrise " + std::to_string(beta * 180 / M_PI).substr(0, 6) + " deg").c_str()
+                                  : type == "circle" ? (", D = " + std::to_string(diameter) + " m").c_str() : "",
+                  V, rho, t0, half ? "; half domain: forces doubled for the whole body" : "");
+    text << line;
+    std::snprintf(line, sizeof line, "Samples: %zu force samples from %g to %g s; window %g to %g s (tau %g to %g s)\n",
+                  time.size(), time.front(), time.back(), windowStart, windowEnd, windowStart - t0, windowEnd - t0);
+    text << line;
+    std::snprintf(line, sizeof line, "Peak force %.6g N/m at t = %.6g s; impulse %.6g N s/m; rise time (10%%-90%%) %.3g s\n",
+                  force[peak], time[peak], impulse, t90 - t10);
+    text << line;
+    if (!coefficient.empty()) {
+        std::snprintf(line, sizeof line, "%s over the window: mean %.4g, standard deviation %.3g (%zu samples)\n",
+                      type == "wedge" ? "C_F = F/(rho V^3 tau)" : "Cs = F/(0.5 rho D V^2)", cf.mean, cf.sd, cf.n);
+        text << line;
+    }
+    if (sensorCount) {
+        std::snprintf(line, sizeof line,
+                      "Pressure: %zu sensors; highest single reading Cp = %.4g at t = %.4g s; window-mean profile peak "
+                      "Cp_max = %.4g at x/(V tau) = %.3g; spray root z/(V tau) per sample: mean %.4g, sd %.3g\n",
+                      sensorCount, sensorCpMax, sensorCpMaxTime, cpMax, sPeak, sprayStats.mean, sprayStats.sd);
+        text << line;
+    }
+    text << "Against theory:\n";
+    for (const auto& s : summary) {
+        std::snprintf(line, sizeof line, "  %-40s %10.4g   %-40s %10.4g   %+6.1f%%\n", s.quantity.c_str(), s.value,
+                      s.reference.c_str(), s.referenceValue, 100 * (s.value / s.referenceValue - 1));
+        text << line;
+    }
+    {
+        std::ofstream out = openOutput(folder / "summary.txt");
+        out << text.str();
+    }
+    std::fputs(text.str().c_str(), stdout);
+
+    if (dict.boolean("plots")) {
+        const fs::path script = etcDir() / "postProcessing" / "plotSlamLoads.py";
+        const std::string command = "/usr/bin/python3 '" + script.string() + "' '" + folder.string() + "'";
+        if (std::system(command.c_str()) != 0)
+            fail("the plots were not drawn (" + command + " failed; it needs Debian's python3-matplotlib): "
+                 "the CSV files and summary are written; set plots false in system/slamLoadsDict to skip the plots");
+    }
+    return folder;
+}
+
+}  // namespace sph

@@ -1,0 +1,37 @@
+#pragma once
+// Description
+//     The slamming report of sphSlamLoads for a 2D body entering calm water at a constant
+//     velocity V (constant/bodies), from what the forces and surfacePressure function objects
+//     recorded. tau = t - t0 is the time since first contact, t0 when the body's lowest point
+//     reaches the calm free surface (sphGenerateDict). On a half domain (symmetry plane
+//     through the body) forces are doubled: the report is for the whole body.
+//       force F(t)   the fluid's force on the body against its motion (pressure + viscous)
+//       wedge        C_F = F / (rho V^3 tau), mean and standard deviation over the window,
+//                    against Wagner, von Karman and Zhao-Faltinsen (SlammingTheory.hpp)
+//       cylinder     Cs = F / (0.5 rho D V^2) against von Karman, Wagner, Campbell-Weynberg
+//       pressure     Cp = p / (0.5 rho V^2) per sensor; the window-mean profile over
+//                    s = x / (V tau) (x: horizontal distance from the body's reference point),
+//                    bins of 0.05, dry sensors counting as Cp = 0; its peak is Cp_max and the
+//                    peak's height above the calm surface over V tau is z_max / (V tau);
+//                    per sample, the spray root is the wetted sensor of highest pressure
+//     Writes summary.txt, summary.csv, force.csv, profileMean.csv, profiles.csv,
+//     sprayRoot.csv, sensors.csv to postProcessing/sphSlamLoads/<body>/.
+
+#include "case/Case.hpp"
+#include "core/Types.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+struct SlamLoadsOptions {
+    bool latestRunOnly = false;
+    std::string timeRanges;  // -time: only samples within these ranges ("" - all)
+};
+
+//- Run the analysis of system/slamLoadsDict; returns the output folder
+std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& options);
+
+}  // namespace sph
