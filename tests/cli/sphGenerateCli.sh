@@ -72,5 +72,22 @@ check "sphSolve: endTime out of range" "[ $rc -ne 0 ] && grep -q \"'endTime': va
 sphSolve -help > out; rc=$?
 check "sphSolve -help exits 0" "[ $rc -eq 0 ] && grep -q 'Ctrl-C writes the current state' out"
 
+# sphSlamLoads' errors: no dictionary, an unknown body, no recorded forces
+cp -r "$src/tutorials/wedgeEntry" "$work/wedge"
+cd "$work/wedge"
+sed -i 's/^dx: .*/dx: 0.02/' system/sphGenerateDict
+sphGenerate > /dev/null
+mv system/slamLoadsDict slamLoadsDict
+sphSlamLoads > out 2> err; rc=$?
+check "sphSlamLoads without system/slamLoadsDict names the file" "[ $rc -ne 0 ] && grep -q 'slamLoadsDict' err"
+sed 's/^body: wedge/body: wegde/' slamLoadsDict > system/slamLoadsDict
+sphSlamLoads > out 2> err; rc=$?
+check "sphSlamLoads: unknown body names the key and the closest body" "[ $rc -ne 0 ] && grep -q \"'body': no body 'wegde' in system/sphGenerateDict; did you mean 'wedge'?\" err"
+cp slamLoadsDict system/slamLoadsDict
+sphSlamLoads > out 2> err; rc=$?
+check "sphSlamLoads before a run says which function object is missing" "[ $rc -ne 0 ] && grep -q \"function object named 'forces'\" err"
+sphSlamLoads -listKeys > out; rc=$?
+check "sphSlamLoads -listKeys documents surfacePressure" "[ $rc -eq 0 ] && grep -q 'surfacePressure' out"
+
 echo "$failures failure(s)"
 [ $failures -eq 0 ]
