@@ -13,6 +13,11 @@ add_test(NAME sphGenerateCommandLine
 add_test(NAME readOutputWithVtkPython
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/readWithVtk.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 
+# The wedgeEntry tutorial's ParaView script, headless (skipped without ParaView)
+add_test(NAME paraviewSnapshot
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/paraviewSnapshot.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(paraviewSnapshot PROPERTIES SKIP_RETURN_CODE 77)
+
 # etc/doc/dictionaries.md is exactly what sphDictionaryDoc prints from the schemas
 add_test(NAME dictionaryReferenceUpToDate
          COMMAND sh -c "SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphDictionaryDoc' | diff -u '${PROJECT_SOURCE_DIR}/etc/doc/dictionaries.md' - && echo up to date")

@@ -5,7 +5,7 @@ keys:
   bodies:
     type: list
     default: []
-    doc: one entry per moving body
+    doc: one entry per moving body (translation; the body keeps its orientation)
     element:
       type: dict
       keys:
@@ -25,3 +25,18 @@ keys:
               doc: translation at a constant velocity from the start time on
               keys:
                 velocity: {type: vector, unit: m/s, required: true, doc: the body's velocity}
+            velocityTable:
+              doc: >-
+                translation with the velocity interpolated linearly between rows; before the
+                first time the first velocity, after the last time the last
+              keys:
+                times: {type: scalarList, unit: s, required: true, doc: "increasing times [t0, t1, ...]"}
+                velocities: {type: vectorList, unit: m/s, required: true, doc: "the velocity at each time [[vx, vy], ...]"}
+            sinusoidal:
+              doc: >-
+                oscillation from where the body was generated: displacement
+                A (sin(2 pi f t + phase) - sin(phase)), t the simulated time
+              keys:
+                amplitude: {type: vector, unit: m, required: true, doc: the amplitude A (a vector)}
+                frequency: {type: scalar, unit: Hz, range: "(0, inf)", required: true, doc: the frequency f}
+                phase: {type: scalar, unit: deg, default: 0, doc: the phase at t = 0}

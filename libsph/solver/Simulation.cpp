@@ -1,5 +1,6 @@
 #include "solver/Simulation.hpp"
 
+#include "bodies/BodyMotion.hpp"
 #include "core/Error.hpp"
 #include "core/FormatPoint.hpp"
 #include "dictionary/Dictionary.hpp"
@@ -257,7 +258,8 @@ int Simulation<D>::components(const std::string& field, const std::string& where
 
 template <int D>
 void Simulation<D>::readBodyMotions(const Case& c) {
-    moving_.assign(solids_.size(), false);
+    motions_.clear();
+    motions_.resize(solids_.size());
     bodyAcceleration_.assign(solids_.size(), Vec<D>::Zero());
     if (!std::filesystem::exists(c.constant("bodies"))) return;
     const Dictionary dict = Dictionary::read(c.constant("bodies"), "bodies");
@@ -273,14 +275,19 @@ void Simulation<D>::readBodyMotions(const Case& c) {
                                    (names.empty() ? std::string(" (it has none)") : "; did you mean '" + closestMatch(name, names) + "'?"));
         }
         const Dictionary motion = body.subDict("motion");
-        if (motion.word("type") == "constantVelocity") {
-            const Vec<D> v = motion.vector<D>("velocity");
-            ParticleSet& set = sets_[solids_[k]];
-            for (std::size_t i = 0; i < set.size(); ++i) set.vec<D>("velocity", i) = v;
-            moving_[k] = true;
-            if (scheme_.arkode) motion.error("type", "moving bodies need the kickDriftKick integrator");
-        }
+        motions_[k] = makeBodyMotion<D>(motion);
+        if (motions_[k] && scheme_.arkode) motion.error("type", "moving bodies need the kickDriftKick integrator");
+        setBodyVelocity(k, time_);
     }
+}
+
+template <int D>
+void Simulation<D>::setBodyVelocity(std::size_t k, Real t) {
+    if (!motions_[k]) return;
+    ParticleSet& set = sets_[solids_[k]];
+    const Vec<D> v = motions_[k]->velocity(t);
+    for (std::size_t i = 0; i < set.size(); ++i) set.vec<D>("velocity", i) = v;
+    bodyAcceleration_[k] = motions_[k]->acceleration(t);
 }
 
 template <int D>
@@ -300,7 +307,7 @@ void Simulation<D>::warnOfReflections(const std::array<bool, D>& periodic, bool 
     }
     for (std::size_t k = 0; k < solids_.size(); ++k) {
         const ParticleSet& body = sets_[solids_[k]];
-        if (!moving_[k] || body.size() == 0) continue;
+        if (!motions_[k] || body.size() == 0) continue;
         // the source: the body's part in the water, or its lowest part when it is above it
         Real lowest = HUGE_VAL;
         for (std::size_t i = 0; i < body.size(); ++i) lowest = std::min(lowest, body.vec<D>("position", i)[D - 1]);
@@ -331,19 +338,21 @@ void Simulation<D>::warnOfReflections(const std::array<bool, D>& periodic, bool 
 template <int D>
 void Simulation<D>::moveBodies(Real dt) {
     for (std::size_t k = 0; k < solids_.size(); ++k) {
-        if (!moving_[k]) continue;
+        if (!motions_[k]) continue;
         ParticleSet& set = sets_[solids_[k]];
         Real* x = set.data("position");
-        const Real* v = set.data("velocity");
-        for (std::size_t i = 0; i < set.size() * D; ++i) x[i] += dt * v[i];
+        const Vec<D> moved = motions_[k]->displacement(time_, time_ + dt);
+        for (std::size_t i = 0; i < set.size(); ++i)
+            for (int d = 0; d < D; ++d) x[i * D + d] += moved[d];
         // a rigid translation of the reference point and of the body as a whole
         for (const char* point : {"referencePoint", "displacement"})
             if (auto ref = set.attributes().find(point); ref != set.attributes().end() && set.size() > 0)
-                for (int d = 0; d < D; ++d) ref->second[d] += dt * v[d];
+                for (int d = 0; d < D; ++d) ref->second[d] += moved[d];
         const long outside = solidCells_[k].build(grid_, x, set.size());
         if (outside >= 0)
             fail("body '" + set.name() + "' left the domain at t = " + std::to_string(time_) + " s: enlarge domain in system/controlDict");
         set.reorder(solidCells_[k].order());
+        setBodyVelocity(k, time_ + dt);
     }
 }
 

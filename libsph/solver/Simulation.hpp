@@ -19,6 +19,7 @@
 //     The fluid's acceleration is part of the written state, so a run restarted from a
 //     written time continues exactly as the uninterrupted run.
 
+#include "bodies/BodyMotion.hpp"
 #include "case/Case.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "integrators/ArkodeIntegrator.hpp"
@@ -91,7 +92,7 @@ private:
     CellList<D> fluidCells_;
     std::vector<CellList<D>> solidCells_;
     std::vector<std::vector<Real>> viscousVelocity_;  // per solid set, see AdamiWall.hpp
-    std::vector<bool> moving_;                         // per solid set: prescribed motion
+    std::vector<std::unique_ptr<BodyMotion<D>>> motions_;  // per solid set: prescribed motion (nullptr: fixed)
     std::vector<Vec<D>, Eigen::aligned_allocator<Vec<D>>> bodyAcceleration_;  // per solid set
     // Mirror images across the symmetry plane of the particles within a kernel support of
     // it (the fluid's and each solid set's), rebuilt every step; the fluid sees them as
@@ -115,6 +116,8 @@ private:
     template <class F>
     void forFluidNear(const Vec<D>& x, F&& f) const;
     void readBodyMotions(const Case& c);
+    //- A moving body's particle velocity and acceleration at time t, from its motion
+    void setBodyVelocity(std::size_t k, Real t);
     //- Warn when a pressure wave from a moving body can come back from a wall before endTime
     void warnOfReflections(const std::array<bool, D>& periodic, bool log) const;
     void moveBodies(Real dt);

@@ -1,0 +1,88 @@
+#include "bodies/BodyMotion.hpp"
+
+#include "dictionary/Dictionary.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+namespace {
+
+template <int D>
+class ConstantVelocity : public BodyMotion<D> {
+public:
+    explicit ConstantVelocity(const Vec<D>& v) : v_(v) {}
+    Vec<D> velocity(Real) const override { return v_; }
+    Vec<D> acceleration(Real) const override { return Vec<D>::Zero(); }
+
+private:
+    Vec<D> v_;
+};
+
+template <int D>
+class VelocityTable : public BodyMotion<D> {
+public:
+    VelocityTable(std::vector<Real> t, std::vector<Vec<D>> v) : t_(std::move(t)), v_(std::move(v)) {}
+    Vec<D> velocity(Real t) const override {
+        if (t <= t_.front()) return v_.front();
+        if (t >= t_.back()) return v_.back();
+        const std::size_t k = std::upper_bound(t_.begin(), t_.end(), t) - t_.begin();  // t_[k-1] <= t < t_[k]
+        const Real w = (t - t_[k - 1]) / (t_[k] - t_[k - 1]);
+        return (1 - w) * v_[k - 1] + w * v_[k];
+    }
+    Vec<D> acceleration(Real t) const override {
+        if (t < t_.front() || t >= t_.back()) return Vec<D>::Zero();
+        const std::size_t k = std::upper_bound(t_.begin(), t_.end(), t) - t_.begin();
+        return (v_[k] - v_[k - 1]) / (t_[k] - t_[k - 1]);
+    }
+
+private:
+    std::vector<Real> t_;
+    std::vector<Vec<D>> v_;
+};
+
+template <int D>
+class Sinusoidal : public BodyMotion<D> {
+public:
+    Sinusoidal(const Vec<D>& amplitude, Real frequency, Real phase)
+        : a_(amplitude), omega_(2 * M_PI * frequency), phase_(phase) {}
+    Vec<D> velocity(Real t) const override { return omega_ * std::cos(omega_ * t + phase_) * a_; }
+    Vec<D> acceleration(Real t) const override { return -omega_ * omega_ * std::sin(omega_ * t + phase_) * a_; }
+    Vec<D> displacement(Real t0, Real t1) const override {
+        return (std::sin(omega_ * t1 + phase_) - std::sin(omega_ * t0 + phase_)) * a_;
+    }
+
+private:
+    Vec<D> a_;
+    Real omega_, phase_;
+};
+
+}  // namespace
+
+template <int D>
+std::unique_ptr<BodyMotion<D>> makeBodyMotion(const Dictionary& motion) {
+    const std::string type = motion.word("type");
+    if (type == "constantVelocity") return std::make_unique<ConstantVelocity<D>>(motion.vector<D>("velocity"));
+    if (type == "velocityTable") {
+        const std::vector<Real> t = motion.scalarList("times");
+        const std::vector<Vec<D>> v = motion.vectorList<D>("velocities");
+        if (t.empty()) motion.error("times", "expected at least one time");
+        if (v.size() != t.size())
+            motion.error("velocities", "expected one velocity per time (" + std::to_string(t.size()) + "), found " +
+                                           std::to_string(v.size()));
+        for (std::size_t k = 1; k < t.size(); ++k)
+            if (!(t[k] > t[k - 1])) motion.error("times", "the times must increase (row " + std::to_string(k) + ")");
+        return std::make_unique<VelocityTable<D>>(t, v);
+    }
+    if (type == "sinusoidal")
+        return std::make_unique<Sinusoidal<D>>(motion.vector<D>("amplitude"), motion.scalar("frequency"),
+                                               motion.scalar("phase") * M_PI / 180);
+    return nullptr;  // fixed
+}
+
+template std::unique_ptr<BodyMotion<1>> makeBodyMotion<1>(const Dictionary&);
+template std::unique_ptr<BodyMotion<2>> makeBodyMotion<2>(const Dictionary&);
+template std::unique_ptr<BodyMotion<3>> makeBodyMotion<3>(const Dictionary&);
+
+}  // namespace sph

@@ -1,0 +1,37 @@
+#pragma once
+// Description
+//     Prescribed rigid translation of a body (constant/bodies `motion`), as a function of the
+//     simulated time t: its displacement over a step, its velocity and its acceleration (the
+//     acceleration enters the wall boundary's pressure extrapolation, AdamiWall.hpp).
+//       constantVelocity  v(t) = V
+//       velocityTable     v(t) linear between rows (times, velocities); before the first row
+//                         the first velocity, after the last the last
+//       sinusoidal        d(t) = A [sin(2 pi f t + phi) - sin(phi)]: starts where generated,
+//                         v = 2 pi f A cos(2 pi f t + phi), a = -(2 pi f)^2 A sin(2 pi f t + phi)
+//     A step's displacement is exact for the constant and sinusoidal motions and uses the
+//     mid-step velocity for the table (exact within a segment, second order across a row).
+
+#include "core/Types.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace sph {
+
+class Dictionary;
+
+template <int D>
+class BodyMotion {
+public:
+    virtual ~BodyMotion() = default;
+    virtual Vec<D> velocity(Real t) const = 0;
+    virtual Vec<D> acceleration(Real t) const = 0;
+    //- Displacement from t0 to t1
+    virtual Vec<D> displacement(Real t0, Real t1) const { return (t1 - t0) * velocity(0.5 * (t0 + t1)); }
+};
+
+//- The motion a constant/bodies `motion` entry describes; nullptr for `fixed`
+template <int D>
+std::unique_ptr<BodyMotion<D>> makeBodyMotion(const Dictionary& motion);
+
+}  // namespace sph

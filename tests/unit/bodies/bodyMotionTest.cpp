@@ -1,0 +1,66 @@
+// Prescribed body motions against their closed forms
+#include "bodies/BodyMotion.hpp"
+#include "core/Error.hpp"
+#include "dictionary/Dictionary.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sph;
+
+namespace {
+
+std::unique_ptr<BodyMotion<2>> motionOf(const std::string& motion) {
+    const Dictionary d = Dictionary::parse("bodies:\n  - name: b\n    motion: " + motion + "\n", "bodies", "constant/bodies");
+    return makeBodyMotion<2>(d.list("bodies")[0].subDict("motion"));
+}
+
+}  // namespace
+
+TEST(bodyMotion, sinusoidalIsExact) {
+    const auto m = motionOf("{type: sinusoidal, amplitude: [0, 0.1], frequency: 2, phase: 30}");
+    const double w = 4 * M_PI, phi = M_PI / 6;
+    // summed over many small steps the displacement is A (sin(w t + phi) - sin phi)
+    Vec<2> d = Vec<2>::Zero();
+    const double dt = 1e-3;
+    for (int k = 0; k < 700; ++k) d += m->displacement(k * dt, (k + 1) * dt);
+    EXPECT_NEAR(d.y(), 0.1 * (std::sin(w * 0.7 + phi) - std::sin(phi)), 1e-12);
+    EXPECT_NEAR(d.x(), 0.0, 1e-15);
+    EXPECT_NEAR(m->velocity(0.3).y(), 0.1 * w * std::cos(w * 0.3 + phi), 1e-12);
+    EXPECT_NEAR(m->acceleration(0.3).y(), -0.1 * w * w * std::sin(w * 0.3 + phi), 1e-9);
+}
+
+TEST(bodyMotion, velocityTableInterpolatesAndHolds) {
+    const auto m = motionOf("{type: velocityTable, times: [0.1, 0.3], velocities: [[0, -5], [0, -3]]}");
+    EXPECT_NEAR(m->velocity(0.0).y(), -5, 1e-12);   // before the first row
+    EXPECT_NEAR(m->velocity(0.2).y(), -4, 1e-12);   // halfway
+    EXPECT_NEAR(m->velocity(0.5).y(), -3, 1e-12);   // after the last
+    EXPECT_NEAR(m->acceleration(0.2).y(), 10, 1e-9);
+    EXPECT_NEAR(m->acceleration(0.5).y(), 0, 1e-12);
+    // displacement from 0 to 0.4: -5 * 0.1 - 4 * 0.2 - 3 * 0.1 = -1.6 (steps that straddle no row are exact)
+    Vec<2> d = Vec<2>::Zero();
+    for (int k = 0; k < 400; ++k) d += m->displacement(k * 1e-3, (k + 1) * 1e-3);
+    EXPECT_NEAR(d.y(), -1.6, 1e-9);
+}
+
+TEST(bodyMotion, constantAndFixed) {
+    EXPECT_NEAR(motionOf("{type: constantVelocity, velocity: [1, -5]}")->displacement(0.2, 0.5).y(), -1.5, 1e-12);
+    EXPECT_EQ(motionOf("{type: fixed}"), nullptr);
+}
+
+TEST(bodyMotion, badTablesAreErrors) {
+    auto errorOf = [](const std::string& motion) {
+        try {
+            motionOf(motion);
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_THAT(errorOf("{type: velocityTable, times: [0, 0.1], velocities: [[0, -5]]}"),
+                testing::HasSubstr("constant/bodies:3: 'bodies[0].motion.velocities': expected one velocity per time (2), found 1"));
+    EXPECT_THAT(errorOf("{type: velocityTable, times: [0.2, 0.1], velocities: [[0, -5], [0, -4]]}"),
+                testing::HasSubstr("constant/bodies:3: 'bodies[0].motion.times': the times must increase"));
+}
