@@ -172,7 +172,7 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
         if (force[k] <= 0.9 * force[peak]) { t90 = time[k]; break; }
     for (std::size_t k = peak + 1; k-- > 0;)
         if (force[k] <= 0.1 * force[peak]) { t10 = time[k]; break; }
-    std::vector<Real> coefficient, windowed;
+    std::vector<Real> coefficient, windowed, empiricalWindowed;
     {
         std::ofstream out = openOutput(folder / "force.csv");
         if (type == "wedge") {
@@ -199,7 +199,10 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
                     << slamming::wagnerCylinderCs() << "," << slamming::campbellWeynbergCs(V * tau / diameter);
             }
             out << "\n";
-            if (!coefficient.empty() && inWindow(time[k])) windowed.push_back(coefficient.back());
+            if (!coefficient.empty() && inWindow(time[k])) {
+                windowed.push_back(coefficient.back());
+                if (type == "circle") empiricalWindowed.push_back(slamming::campbellWeynbergCs(V * tau / diameter));
+            }
         }
     }
     const Stats cf = stats(windowed);
@@ -324,11 +327,9 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
             if (sprayStats.n) add("z_max/(V tau) (spray root per sample; window mean)", sprayStats.mean, "Zhao & Faltinsen 1993", zf->zMax);
         }
     } else if (type == "circle") {
-        const Real d = V * (windowEnd - t0) / diameter;
         add("Cs (window mean)", cf.mean, "von Karman 1929", slamming::vonKarmanCylinderCs());
         add("Cs (window mean)", cf.mean, "Wagner 1932", slamming::wagnerCylinderCs());
-        add("Cs (window mean)", cf.mean, "Campbell & Weynberg 1980 (window middle)",
-            slamming::campbellWeynbergCs(0.5 * (V * (windowStart - t0) / diameter + d)));
+        add("Cs (window mean)", cf.mean, "Campbell & Weynberg 1980 (window mean)", stats(empiricalWindowed).mean);
     }
     {
         std::ofstream out = openOutput(folder / "summary.csv");

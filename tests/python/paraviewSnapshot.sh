@@ -7,8 +7,9 @@
 # Usage: paraviewSnapshot.sh <bin dir> <source dir>
 set -u
 bin=$1; src=$2
-if ! command -v pvbatch > /dev/null || ! command -v xvfb-run > /dev/null; then
-    echo "ParaView (pvbatch) or xvfb-run not installed: skipped"
+if ! command -v pvbatch > /dev/null || ! command -v xvfb-run > /dev/null ||
+   ! /usr/bin/python3 -c "import paraview" 2> /dev/null; then
+    echo "ParaView (pvbatch, python3-paraview) or xvfb-run not installed: skipped"
     exit 77
 fi
 export SPH_ETC="$src/etc" PATH="$bin:$PATH"
