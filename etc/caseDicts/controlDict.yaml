@@ -37,6 +37,15 @@ keys:
     range: "(0, 1]"
     default: 0.6
     doc: "acoustic Courant number: dt <= CFL h / (c0 + |v|max). Checked at 0.25-0.6: the dam-break front is unchanged to 0.02% and the still tank to 0.01%; lower it if a violent impact blows up"
+  fixedDeltaT:
+    type: scalar
+    unit: s
+    range: "(0, inf)"
+    optional: true
+    doc: >-
+      a constant time step instead of the stability conditions (for comparisons with fixed-step
+      codes; steps still end on write times); the solver warns when it exceeds the stable step
+      at the start. Absent - the variable step
   maxDeltaT:
     type: scalar
     unit: s

@@ -71,6 +71,27 @@ keys:
           doc: >-
             level of the free surface along -gravity for the hydrostatic initial pressure
             (absent - the top of the region)
+        spacing:
+          type: scalar
+          unit: m
+          range: "(0, inf)"
+          optional: true
+          doc: >-
+            a gas region's own particle spacing, its particles at (i + 1/2) spacing from
+            latticeOrigin (absent - dx); with density it sets the particle mass, density x
+            spacing^D (equal masses across a density jump: the shock tube)
+        density:
+          type: scalar
+          unit: kg/m^3
+          range: "(0, inf)"
+          optional: true
+          doc: a gas region's initial density (absent - rho0)
+        pressure:
+          type: scalar
+          unit: Pa
+          range: "(0, inf)"
+          optional: true
+          doc: a gas region's initial pressure (absent - backgroundPressure); e = p / ((gamma - 1) rho)
   bodies:
     type: list
     default: []

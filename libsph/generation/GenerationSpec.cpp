@@ -89,6 +89,15 @@ GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
         for (const Dictionary& s : region.list("subtract")) r.subtract.push_back(makeShape<D>(s));
         if (region.has("velocity")) r.velocity = region.vector<D>("velocity");
         if (region.has("freeSurface")) r.freeSurface = region.scalar("freeSurface");
+        for (const char* key : {"spacing", "density", "pressure"})
+            if (region.has(key)) {
+                if (properties.subDict("equationOfState").word("type") != "idealGas")
+                    region.error(key, std::string("a region's own ") + key +
+                                          " is for gases (equationOfState idealGas); a liquid's regions share the lattice "
+                                          "dx and take the hydrostatic state");
+                const Real value = region.scalar(key);
+                (std::string(key) == "spacing" ? r.spacing : std::string(key) == "density" ? r.density : r.pressure) = value;
+            }
         spec.fluid.push_back(std::move(r));
     }
     if (spec.fluid.empty()) dict.error("fluid", "expected at least one fluid region");

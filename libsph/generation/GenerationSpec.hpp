@@ -24,6 +24,7 @@ struct FluidRegion {
     std::vector<std::unique_ptr<Shape<D>>> subtract;
     Vec<D> velocity = Vec<D>::Zero();
     std::optional<Real> freeSurface;  // level along -gravity for the hydrostatic pressure
+    std::optional<Real> spacing, density, pressure;  // a gas region's own lattice and state
 };
 
 template <int D>

@@ -66,16 +66,21 @@ void setInitialPressure(const GenerationSpec<D>& spec, const std::vector<int>& r
     const Real pb = eos.backgroundPressure;
     const Real g = spec.gravity.norm();
     const Real cellVolume = std::pow(spec.dx(), D);
-    if (eos.gas()) {  // a gas starts at rho0 and the background pressure: e = p / ((gamma - 1) rho0)
+    if (eos.gas()) {
+        // a gas region starts at its density and pressure (absent: rho0 and the background
+        // pressure), e = p / ((gamma - 1) rho), each particle of mass rho spacing^D
         for (auto& set : sets) {
             if (set.kind() != SetKind::fluid)
                 fail("the idealGas equation of state runs without walls or bodies so far: remove the tank walls "
                      "(or make their axes periodic) and the bodies");
             Field& e = set.addField("internalEnergy", "J/kg", 1);
             for (std::size_t i = 0; i < set.size(); ++i) {
-                set.field("pressure").values[i] = pb;
-                set.field("density").values[i] = eos.rho0;
-                e.values[i] = eos.gasEnergy(pb, eos.rho0);
+                const FluidRegion<D>& region = spec.fluid[regionOf[i]];
+                const Real rho = region.density.value_or(eos.rho0), p = region.pressure.value_or(pb);
+                set.field("pressure").values[i] = p;
+                set.field("density").values[i] = rho;
+                set.field("mass").values[i] = rho * std::pow(region.spacing.value_or(spec.dx()), D);
+                e.values[i] = eos.gasEnergy(p, rho);
             }
         }
         return;

@@ -54,7 +54,9 @@ SetBuilder<D> fillFluid(const GenerationSpec<D>& spec, std::vector<int>& regionO
     for (std::size_t r = 0; r < spec.fluid.size(); ++r) {
         const FluidRegion<D>& region = spec.fluid[r];
         std::size_t count = 0;
-        spec.lattice.forEach(region.shape->bounds(), [&](const Vec<D>& p) {
+        Lattice<D> lattice = spec.lattice;
+        if (region.spacing) lattice.dx = *region.spacing;
+        lattice.forEach(region.shape->bounds(), [&](const Vec<D>& p) {
             if (!region.shape->inside(p) || !keptBySymmetry(spec, p)) return;
             for (std::size_t earlier = 0; earlier < r; ++earlier)
                 if (spec.fluid[earlier].shape->inside(p)) return;

@@ -291,4 +291,37 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
     }
 }
 
+//- The energy equation's pair sum with a vector field w in place of the velocity,
+//    r_i(w) = 1/2 sum_j m_j (s_ij + Pi_ij) w_ij . grad_i W_ij,
+//  the factors s_ij + Pi_ij exactly those of computeAcceleration on the same input (fluid
+//  pairs: a gas runs without walls). The energy rate is linear in w, so the kicks can take
+//  it at the mid-kick velocity v + dt/4 a: r(v) + dt/4 r(a), which makes each kick conserve
+//  kinetic + internal energy to round-off (Simulation::step).
+template <int D, class Kernel, PressureGradientForm PG>
+void computeEnergyRateOf(const RatesInput<D>& in, const NeighbourList<D>& list, const Real* w, Real* out) {
+    const FluidArrays<D>& f = in.fluid;
+    const std::size_t C = list.capacity;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < f.n; ++i) {
+        const Eigen::Map<const Vec<D>> xi(f.x + i * D), vi(f.v + i * D), wi(w + i * D);
+        const Real rhoI = f.rho[i], pI = f.p[i];
+        Real r = 0;
+        for (std::int32_t k = 0; k < list.fluidCount[i]; ++k) {
+            const std::size_t j = static_cast<std::size_t>(list.fluidIndex[i * C + k]);
+            const Eigen::Map<const Vec<D>> gradW(list.fluidGradW.data() + (i * C + k) * D);
+            const Real rhoJ = f.rho[j];
+            Real s = PressureGradient<PG>::factor(pI, rhoI, f.p[j], rhoJ);
+            if (in.viscosity) {
+                Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
+                in.grid->minimumImage(rIJ);
+                const Real cIJ = f.c ? 0.5 * (f.c[i] + f.c[j]) : in.artificial.c;
+                s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval(), rIJ,
+                                                   rIJ.squaredNorm(), rhoI, rhoJ, cIJ);
+            }
+            r += 0.5 * f.m[j] * s * (wi - Eigen::Map<const Vec<D>>(w + j * D)).dot(gradW);
+        }
+        out[i] = r;
+    }
+}
+
 }  // namespace sph

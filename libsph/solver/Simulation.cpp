@@ -82,6 +82,7 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
             fail(c.timePath(start.name).string() + "/fluid.vtp has no internalEnergy, which the idealGas equation of "
                  "state needs: regenerate with sphGenerate");
         ensureField(fluid, "energyRate", "W/kg", 1, present);
+        ensureField(fluid, "energyRateOfAcceleration", "W s^2/(kg m)", 1, present);
         haveAcceleration = haveAcceleration && present;
         if (!solids_.empty()) fail(c.constant("fluidProperties").string() + ": the idealGas runs without walls or bodies so far");
         if (scheme_.arkode) fail(c.system("sphSchemes").string() + ": 'integrator': arkode does not integrate the energy equation");
@@ -637,6 +638,8 @@ void Simulation<D>::evaluateAcceleration() {
     double t1 = now();
     acceleration_(in, neighbours_, sets_[fluid_].data("acceleration"),
                   eos_.gas() ? sets_[fluid_].data("energyRate") : nullptr);
+    if (eos_.gas())
+        energyRateOf_(in, neighbours_, sets_[fluid_].data("acceleration"), sets_[fluid_].data("energyRateOfAcceleration"));
     times_.wallPressure += t1 - t0;
     times_.acceleration += now() - t1;
 }
@@ -646,10 +649,10 @@ void Simulation<D>::kickEnergy(Real dt) {
     if (!eos_.gas()) return;
     ParticleSet& fluid = sets_[fluid_];
     Real* e = fluid.data("internalEnergy");
-    const Real* de = fluid.data("energyRate");
+    const Real *de = fluid.data("energyRate"), *deA = fluid.data("energyRateOfAcceleration");
     const std::size_t n = fluid.size();
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) e[i] += dt * de[i];
+    for (std::size_t i = 0; i < n; ++i) e[i] += dt * (de[i] + 0.5 * dt * deA[i]);
 }
 
 template <int D>
@@ -703,6 +706,12 @@ void Simulation<D>::step(Real dt) {
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n * D; ++i) v[i] += half * a[i];
         kickEnergy(half);
+        if (eos_.gas()) {  // the energy rate at the kicked velocity, for the next step's first kick
+            Real* de = fluid.data("energyRate");
+            const Real* deA = fluid.data("energyRateOfAcceleration");
+#pragma omp parallel for schedule(static)
+            for (std::size_t i = 0; i < n; ++i) de[i] += half * deA[i];
+        }
     }
     if (eos_.gas()) updatePressure();
     time_ += dt;
@@ -739,6 +748,13 @@ Real Simulation<D>::stableTimeStep() const {
     if (a2 > 0) dt = std::min(dt, scheme_.forceCoefficient * std::sqrt(h_ / std::sqrt(a2)));
     if (scheme_.laminar) dt = std::min(dt, scheme_.viscousCoefficient * h_ * h_ / nu_);
     if (control_.maxDeltaT) dt = std::min(dt, *control_.maxDeltaT);
+    if (control_.fixedDeltaT) {
+        if (!fixedStepChecked_ && *control_.fixedDeltaT > dt)
+            std::printf("Warning: fixedDeltaT %g s exceeds the stable time step %g s at t = %g s\n", *control_.fixedDeltaT, dt,
+                        time_);
+        fixedStepChecked_ = true;
+        return *control_.fixedDeltaT;
+    }
     return dt;
 }
 

@@ -72,7 +72,9 @@ private:
     Real arkodeStep(Real tStop);
     void evaluateAcceleration();
     void updatePressure();
-    void kickEnergy(Real dt);  // a gas: e += dt de/dt
+    //- A gas: e += dt r(v + dt/2 a), with r the energy rate at the current velocity
+    //  ("energyRate") and r(a) ("energyRateOfAcceleration"), dt the kick's length
+    void kickEnergy(Real dt);
     void checkState() const;
     void write(const std::string& name);
     void printHeader(const std::string& startName) const;
@@ -132,6 +134,8 @@ private:
     std::vector<Real> sortedX_, sortedV_, sortedRho_, sortedP_, sortedM_, sortedA_, sortedDrho_;
     std::function<void(const RatesInput<D>&, const NeighbourList<D>&, Real*, Real*)> acceleration_;
     std::vector<Real> soundSpeed_;  // a gas's speed of sound per fluid particle
+    // a gas: the energy equation's pair sum with the acceleration in place of the velocity
+    std::function<void(const RatesInput<D>&, const NeighbourList<D>&, const Real*, Real*)> energyRateOf_;
     std::function<SolidLoads<D>(std::size_t solid)> solidLoads_;
     NeighbourList<D> neighbours_;
     std::function<Real(Real)> kernelW_;
@@ -142,6 +146,7 @@ private:
     ArtificialViscosity artificial_;
     Real time_ = 0;
     mutable Real maxSpeed_ = 0;
+    mutable bool fixedStepChecked_ = false;
 
 public:
     //- Wall-clock seconds spent in each phase of the step

@@ -49,6 +49,8 @@ RunControl RunControl::read(const Case& c) {
     r.timePrecision = static_cast<int>(d.integer("timePrecision"));
     r.CFL = d.scalar("CFL");
     if (d.has("maxDeltaT")) r.maxDeltaT = d.scalar("maxDeltaT");
+    if (d.has("fixedDeltaT")) r.fixedDeltaT = d.scalar("fixedDeltaT");
+    if (r.fixedDeltaT && r.maxDeltaT) d.error("fixedDeltaT", "give fixedDeltaT or maxDeltaT, not both");
     r.nThreads = static_cast<int>(d.integer("nThreads"));
     r.logInterval = d.integer("logInterval");
     if (d.has("domain")) {

@@ -38,7 +38,7 @@ struct RunControl {
     Real startTime = 0, endTime = 1, writeInterval = 0.1;
     int timePrecision = 6;
     Real CFL = 0.25;
-    std::optional<Real> maxDeltaT;
+    std::optional<Real> maxDeltaT, fixedDeltaT;
     int nThreads = 0;
     long logInterval = 200;
     std::optional<std::pair<std::vector<Real>, std::vector<Real>>> domain;

@@ -21,7 +21,7 @@
                run whole and as a half domain with the mirror plane: the same fronts and
                heights to 0.1%, and no particle through the plane
   gasEnergy    an ideal gas shear layer in a doubly periodic box (energy equation, strong
-               artificial viscosity, 1 s): kinetic + internal energy conserved within 0.1%,
+               artificial viscosity, 1 s): kinetic + internal energy conserved to round-off,
                momentum to round-off, kinetic energy turned into internal energy
   arkode       the dam break (dx = 0.04 m) with the SUNDIALS integrator: front within 0.5%
                of the kick-drift-kick front at every write from T = 1 to 3
@@ -31,6 +31,10 @@
                14.139; the window-mean pressure profiles of the two halves collapse on x/(Vt)
                (within 25% rms over 0.2 < x/(Vt) < 2; 19% measured); the spray root z_max/(Vt) within 15% of
                0.4243; the solver warns of no reflection (the tank holds the waves to 12 ms)
+  shockTube    the shockTube tutorial (Liu & Liu's set-up) against the exact Riemann solution
+               at t = 0.2 s: L1 errors over -0.4 <= x <= 0.4 of density < 0.025, velocity < 0.04,
+               pressure < 0.03, internal energy < 0.05 (measured 0.015, 0.027, 0.018, 0.033);
+               shock and contact within 3 h of the exact positions; total energy drift < 1e-10
   poiseuille   start-up of a periodic channel flow (poiseuilleFlow, 20 particles across, to
                0.3 s): velocity within 1% of u_max of the series solution at every write
 Usage: solverRegression.py <bin dir> <source dir> <test>
@@ -264,7 +268,7 @@ def gas_energy():
     K0, U0 = energies(states[0])
     K1, U1 = energies(states[-1])
     drift = abs((K1 + U1) - (K0 + U0)) / (K0 + U0)
-    report(failures, f"kinetic + internal energy conserved within 0.1% ({100 * drift:.3f}%)", drift < 1e-3)
+    report(failures, f"kinetic + internal energy conserved to round-off (drift {drift:.1e}, bound 1e-10)", drift < 1e-10)
     report(failures, f"kinetic energy dissipated into internal ({K0:.4f} -> {K1:.4f} J, U +{U1 - U0:.4f} J)",
            K1 < 0.9 * K0 and U1 > U0)
     momentum = np.abs((states[-1]["mass"][:, None] * states[-1]["velocity"]).sum(axis=0)).max()
@@ -351,7 +355,29 @@ def wedge_entry():
     c.clean()
 
 
-{"wedgeEntry": wedge_entry, "symmetryPlane": symmetry_plane, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
+def shock_tube():
+    c = Case(bindir, srcdir, "shockTube")
+    c.run("sphGenerate")
+    c.run("sphSolve")
+    out = subprocess.run(["/usr/bin/python3", os.path.join(c.root, "riemann.py"), c.root, "--no-plot"],
+                         capture_output=True, text=True, check=True).stdout
+    print(out, end="")
+    bounds = {"density": 0.025, "velocity": 0.04, "pressure": 0.03, "internalEnergy": 0.05}
+    for line in out.splitlines():
+        if line.startswith("L1 error of"):
+            name, value = line.split()[3], float(line.split(":")[1].split()[0])
+            report(failures, f"L1 error of {name} {value:.4f} < {bounds[name]}", value < bounds[name])
+        if line.startswith(("shock at", "contact at")):
+            away = float(line.split(",")[-1].split()[0])
+            report(failures, f"{line.split()[0]} within 3 h of the exact position ({away:.2f} h)", away < 3)
+        if line.startswith("total energy"):
+            drift = abs(float(line.split(":")[-1].strip().rstrip("%"))) / 100
+            report(failures, f"total energy drift {drift:.1e} < 1e-10", drift < 1e-10)
+    report(failures, "all seven checks found", sum(1 for l in out.splitlines() if l.startswith(("L1", "shock", "contact", "total"))) == 7)
+    c.clean()
+
+
+{"shockTube": shock_tube, "wedgeEntry": wedge_entry, "symmetryPlane": symmetry_plane, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up}[which]()
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
