@@ -25,6 +25,13 @@ keys:
               doc: translation at a constant velocity from the start time on
               keys:
                 velocity: {type: vector, unit: m/s, required: true, doc: the body's velocity}
+            surfaceVelocity:
+              doc: >-
+                the body stays in place while its surface moves at this velocity along itself
+                (a lid or a belt): its particles carry the velocity for the wall boundary's
+                no-slip condition, their positions do not change
+              keys:
+                velocity: {type: vector, unit: m/s, required: true, doc: the surface's velocity (tangential to it)}
             velocityTable:
               doc: >-
                 translation with the velocity interpolated linearly between rows; before the

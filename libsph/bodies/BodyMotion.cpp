@@ -21,6 +21,19 @@ private:
 };
 
 template <int D>
+class SurfaceVelocity : public BodyMotion<D> {
+public:
+    explicit SurfaceVelocity(const Vec<D>& v) : v_(v) {}
+    Vec<D> velocity(Real) const override { return v_; }
+    Vec<D> acceleration(Real) const override { return Vec<D>::Zero(); }
+    Vec<D> displacement(Real, Real) const override { return Vec<D>::Zero(); }
+    bool translates() const override { return false; }
+
+private:
+    Vec<D> v_;
+};
+
+template <int D>
 class VelocityTable : public BodyMotion<D> {
 public:
     VelocityTable(std::vector<Real> t, std::vector<Vec<D>> v) : t_(std::move(t)), v_(std::move(v)) {}
@@ -64,6 +77,7 @@ template <int D>
 std::unique_ptr<BodyMotion<D>> makeBodyMotion(const Dictionary& motion) {
     const std::string type = motion.word("type");
     if (type == "constantVelocity") return std::make_unique<ConstantVelocity<D>>(motion.vector<D>("velocity"));
+    if (type == "surfaceVelocity") return std::make_unique<SurfaceVelocity<D>>(motion.vector<D>("velocity"));
     if (type == "velocityTable") {
         const std::vector<Real> t = motion.scalarList("times");
         const std::vector<Vec<D>> v = motion.vectorList<D>("velocities");

@@ -4,6 +4,8 @@
 //     simulated time t: its displacement over a step, its velocity and its acceleration (the
 //     acceleration enters the wall boundary's pressure extrapolation, AdamiWall.hpp).
 //       constantVelocity  v(t) = V
+//       surfaceVelocity   the body stays, its surface slides at V (a lid): particle velocity V,
+//                         displacement 0
 //       velocityTable     v(t) linear between rows (times, velocities); before the first row
 //                         the first velocity, after the last the last
 //       sinusoidal        d(t) = A [sin(2 pi f t + phi) - sin(phi)]: starts where generated,
@@ -28,6 +30,8 @@ public:
     virtual Vec<D> acceleration(Real t) const = 0;
     //- Displacement from t0 to t1
     virtual Vec<D> displacement(Real t0, Real t1) const { return (t1 - t0) * velocity(0.5 * (t0 + t1)); }
+    //- Whether the body moves through the fluid (false: only its surface slides)
+    virtual bool translates() const { return true; }
 };
 
 //- The motion a constant/bodies `motion` entry describes; nullptr for `fixed`

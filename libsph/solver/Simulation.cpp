@@ -308,7 +308,7 @@ void Simulation<D>::warnOfReflections(const std::array<bool, D>& periodic, bool 
     }
     for (std::size_t k = 0; k < solids_.size(); ++k) {
         const ParticleSet& body = sets_[solids_[k]];
-        if (!motions_[k] || body.size() == 0) continue;
+        if (!motions_[k] || !motions_[k]->translates() || body.size() == 0) continue;
         // the source: the body's part in the water, or its lowest part when it is above it
         Real lowest = HUGE_VAL;
         for (std::size_t i = 0; i < body.size(); ++i) lowest = std::min(lowest, body.vec<D>("position", i)[D - 1]);
@@ -339,7 +339,7 @@ void Simulation<D>::warnOfReflections(const std::array<bool, D>& periodic, bool 
 template <int D>
 void Simulation<D>::moveBodies(Real dt) {
     for (std::size_t k = 0; k < solids_.size(); ++k) {
-        if (!motions_[k]) continue;
+        if (!motions_[k] || !motions_[k]->translates()) continue;
         ParticleSet& set = sets_[solids_[k]];
         Real* x = set.data("position");
         const Vec<D> moved = motions_[k]->displacement(time_, time_ + dt);

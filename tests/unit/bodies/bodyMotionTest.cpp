@@ -45,6 +45,13 @@ TEST(bodyMotion, velocityTableInterpolatesAndHolds) {
     EXPECT_NEAR(d.y(), -1.6, 1e-9);
 }
 
+TEST(bodyMotion, surfaceVelocitySlidesInPlace) {
+    const auto m = motionOf("{type: surfaceVelocity, velocity: [1, 0]}");
+    EXPECT_EQ(m->displacement(0, 1).norm(), 0.0);
+    EXPECT_EQ(m->velocity(3).x(), 1.0);
+    EXPECT_FALSE(m->translates());
+}
+
 TEST(bodyMotion, constantAndFixed) {
     EXPECT_NEAR(motionOf("{type: constantVelocity, velocity: [1, -5]}")->displacement(0.2, 0.5).y(), -1.5, 1e-12);
     EXPECT_EQ(motionOf("{type: fixed}"), nullptr);
