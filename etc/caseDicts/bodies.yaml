@@ -25,6 +25,7 @@ keys:
               doc: translation at a constant velocity from the start time on
               keys:
                 velocity: {type: vector, unit: m/s, required: true, doc: the body's velocity}
+                rotation: {ref: rotation, optional: true, doc: "turning about the body's referencePoint (2D; absent - none)"}
             surfaceVelocity:
               doc: >-
                 the body stays in place while its surface moves at this velocity along itself
@@ -39,6 +40,7 @@ keys:
               keys:
                 times: {type: scalarList, unit: s, required: true, doc: "increasing times [t0, t1, ...]"}
                 velocities: {type: vectorList, unit: m/s, required: true, doc: "the velocity at each time [[vx, vy], ...]"}
+                rotation: {ref: rotation, optional: true, doc: "turning about the body's referencePoint (2D; absent - none)"}
             sinusoidal:
               doc: >-
                 oscillation from where the body was generated: displacement
@@ -47,3 +49,19 @@ keys:
                 amplitude: {type: vector, unit: m, required: true, doc: the amplitude A (a vector)}
                 frequency: {type: scalar, unit: Hz, range: "(0, inf)", required: true, doc: the frequency f}
                 phase: {type: scalar, unit: deg, default: 0, doc: the phase at t = 0}
+                rotation: {ref: rotation, optional: true, doc: "turning about the body's referencePoint (2D; absent - none)"}
+definitions:
+  rotation:
+    type: select
+    doc: turning of a body about its reference point, counterclockwise
+    types:
+      constantRate:
+        doc: a constant rate of turn from the start time on
+        keys:
+          rate: {type: scalar, unit: deg/s, required: true, doc: the rate of turn}
+      sinusoidal:
+        doc: "angle A (sin(2 pi f t + phase) - sin(phase)) from where the body was generated"
+        keys:
+          amplitude: {type: scalar, unit: deg, required: true, doc: the amplitude A}
+          frequency: {type: scalar, unit: Hz, range: "(0, inf)", required: true, doc: the frequency f}
+          phase: {type: scalar, unit: deg, default: 0, doc: the phase at t = 0}

@@ -71,10 +71,55 @@ private:
     Real omega_, phase_;
 };
 
+class ConstantRate : public AngularMotion {
+public:
+    explicit ConstantRate(Real rate) : rate_(rate) {}
+    Real rate(Real) const override { return rate_; }
+    Real acceleration(Real) const override { return 0; }
+    Real angle(Real t0, Real t1) const override { return (t1 - t0) * rate_; }
+
+private:
+    Real rate_;
+};
+
+class SinusoidalTurn : public AngularMotion {
+public:
+    SinusoidalTurn(Real amplitude, Real frequency, Real phase)
+        : a_(amplitude), omega_(2 * M_PI * frequency), phase_(phase) {}
+    Real rate(Real t) const override { return a_ * omega_ * std::cos(omega_ * t + phase_); }
+    Real acceleration(Real t) const override { return -a_ * omega_ * omega_ * std::sin(omega_ * t + phase_); }
+    Real angle(Real t0, Real t1) const override {
+        return a_ * (std::sin(omega_ * t1 + phase_) - std::sin(omega_ * t0 + phase_));
+    }
+
+private:
+    Real a_, omega_, phase_;
+};
+
+template <int D>
+std::unique_ptr<BodyMotion<D>> makeTranslation(const Dictionary& motion);
+
 }  // namespace
 
 template <int D>
 std::unique_ptr<BodyMotion<D>> makeBodyMotion(const Dictionary& motion) {
+    std::unique_ptr<BodyMotion<D>> m = makeTranslation<D>(motion);
+    if (!m || !motion.has("rotation")) return m;
+    if (D != 2) motion.error("rotation", "rotating bodies are 2D so far");
+    const Dictionary turn = motion.subDict("rotation");
+    const Real degree = M_PI / 180;
+    if (turn.word("type") == "constantRate")
+        m->rotation = std::make_unique<ConstantRate>(turn.scalar("rate") * degree);
+    else
+        m->rotation = std::make_unique<SinusoidalTurn>(turn.scalar("amplitude") * degree, turn.scalar("frequency"),
+                                                       turn.scalar("phase") * degree);
+    return m;
+}
+
+namespace {
+
+template <int D>
+std::unique_ptr<BodyMotion<D>> makeTranslation(const Dictionary& motion) {
     const std::string type = motion.word("type");
     if (type == "constantVelocity") return std::make_unique<ConstantVelocity<D>>(motion.vector<D>("velocity"));
     if (type == "surfaceVelocity") return std::make_unique<SurfaceVelocity<D>>(motion.vector<D>("velocity"));
@@ -94,6 +139,8 @@ std::unique_ptr<BodyMotion<D>> makeBodyMotion(const Dictionary& motion) {
                                                motion.scalar("phase") * M_PI / 180);
     return nullptr;  // fixed
 }
+
+}  // namespace
 
 template std::unique_ptr<BodyMotion<1>> makeBodyMotion<1>(const Dictionary&);
 template std::unique_ptr<BodyMotion<2>> makeBodyMotion<2>(const Dictionary&);

@@ -12,6 +12,11 @@
 //                         v = 2 pi f A cos(2 pi f t + phi), a = -(2 pi f)^2 A sin(2 pi f t + phi)
 //     A step's displacement is exact for the constant and sinusoidal motions and uses the
 //     mid-step velocity for the table (exact within a segment, second order across a row).
+//     A moving body may also turn about its reference point (2D, `rotation`):
+//       constantRate      omega(t) = Omega
+//       sinusoidal        theta(t) = A [sin(2 pi f t + phi) - sin(phi)]
+//     angles counterclockwise; a particle at r from the reference point moves at
+//     V + omega z x r and accelerates at A + alpha z x r - omega^2 r.
 
 #include "core/Types.hpp"
 
@@ -21,6 +26,15 @@
 namespace sph {
 
 class Dictionary;
+
+//- Turning of a body about its reference point (2D): rate, its derivative, angle turned
+class AngularMotion {
+public:
+    virtual ~AngularMotion() = default;
+    virtual Real rate(Real t) const = 0;  // [rad/s]
+    virtual Real acceleration(Real t) const = 0;
+    virtual Real angle(Real t0, Real t1) const = 0;  // turned from t0 to t1 [rad]
+};
 
 template <int D>
 class BodyMotion {
@@ -32,6 +46,8 @@ public:
     virtual Vec<D> displacement(Real t0, Real t1) const { return (t1 - t0) * velocity(0.5 * (t0 + t1)); }
     //- Whether the body moves through the fluid (false: only its surface slides)
     virtual bool translates() const { return true; }
+    //- The turning about the reference point (nullptr: none)
+    std::unique_ptr<AngularMotion> rotation;
 };
 
 //- The motion a constant/bodies `motion` entry describes; nullptr for `fixed`

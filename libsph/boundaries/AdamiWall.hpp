@@ -35,6 +35,7 @@ struct SolidArrays {
     Real* viscousVelocity;  // out: the velocity the viscous terms see (D per particle)
     std::size_t n;
     Vec<D> acceleration = Vec<D>::Zero();  // of the solid (moving bodies)
+    const Real* particleAcceleration = nullptr;  // per particle (a turning body), else the above
 };
 
 template <int D, class Kernel>
@@ -43,10 +44,11 @@ void extrapolateWallPressure(const CellGrid<D>& grid, const std::vector<Label>& 
                              const EquationOfState& eos) {
     const KernelAt<Kernel, D> kernel(h);
     const Real support2 = kernel.support2;
-    const Vec<D> g = gravity - wall.acceleration;
 #pragma omp parallel for schedule(static)
     for (std::size_t w = 0; w < wall.n; ++w) {
         const Eigen::Map<const Vec<D>> xw(wall.x + w * D);
+        const Vec<D> g = gravity - (wall.particleAcceleration ? Vec<D>(Eigen::Map<const Vec<D>>(wall.particleAcceleration + w * D))
+                                                              : wall.acceleration);
         Real sumW = 0, sumPW = 0;
         Vec<D> sumRhoRW = Vec<D>::Zero(), sumVW = Vec<D>::Zero();
         forNeighbourRanges<D>(grid, fluidStart, wallCells[w], [&](Label begin, Label end) {

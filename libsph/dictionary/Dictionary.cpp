@@ -187,7 +187,10 @@ public:
         }
         for (const auto& k : keys) {
             const std::string key = k.first.as<std::string>();
-            const YAML::Node spec = resolve(k.second);
+            // a key that refers to a definition keeps its own required/optional/default/doc
+            YAML::Node spec = YAML::Clone(resolve(k.second));
+            for (const char* flag : {"required", "optional", "default", "doc"})
+                if (k.second[flag]) spec[flag] = k.second[flag];
             if (value[key]) {
                 YAML::Node child = value[key];
                 check(child, k.second, value, joinPath(path, key));

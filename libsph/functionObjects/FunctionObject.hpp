@@ -10,6 +10,7 @@
 #include "boundaries/SolidLoads.hpp"
 #include "core/Types.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -46,6 +47,24 @@ public:
     virtual SurfaceSample sampleSurface(const std::string& set, const Vec<D>& x) const = 0;
     //- How far a body set has moved since it was generated (zero for walls)
     virtual Vec<D> displacement(const std::string& set) const = 0;
+    //- The angle a body set has turned about its reference point since it was generated
+    //  (2D, counterclockwise [rad]; zero for walls and bodies that do not turn)
+    virtual Real orientation(const std::string& set) const = 0;
+    //- Where a point of a body set, given where it was at generation, is now
+    Vec<D> bodyPoint(const std::string& set, const Vec<D>& generated) const {
+        const Vec<D> moved = displacement(set);
+        if constexpr (D == 2) {
+            const Real angle = orientation(set);
+            if (angle != 0) {
+                const Vec<D> ref = referencePoint(set), r = generated + moved - ref;
+                const Real c = std::cos(angle), s = std::sin(angle);
+                return ref + Vec<D>(c * r.x() - s * r.y(), s * r.x() + c * r.y());
+            }
+        }
+        return generated + moved;
+    }
+    //- A body set's reference point now (walls: the origin)
+    virtual Vec<D> referencePoint(const std::string& set) const = 0;
 };
 
 //- When a function object samples: every call (interval 0), or at the multiples of its

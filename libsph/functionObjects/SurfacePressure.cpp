@@ -39,16 +39,16 @@ SurfacePressure<D>::SurfacePressure(const Dictionary& dict, const Case& c, const
         }
     }
     if (sensors_.empty()) dict.error("points", "no sensors: give points, lines or arcs");
-    const Vec<D> moved = state.displacement(body_);
     for (std::size_t k = 0; k < sensors_.size(); ++k)
-        if (!state.inDomain(Vec<D>(sensors_[k] + moved)))
+        if (!state.inDomain(state.bodyPoint(body_, sensors_[k])))
             dict.error("points", "sensor " + std::to_string(k) + " lies outside the domain of the particles");
     wetThreshold_ = dict.scalar("wetThreshold");
     schedule_ = SampleSchedule(dict.has("writeInterval") ? dict.scalar("writeInterval") : 0);
     out_ = openFunctionObjectFile(c, name, startTimeName);
     const char* axes = "xyz";
     out_ << "# Surface pressure on '" << body_ << "': " << sensors_.size()
-         << " sensors moving with it; sensor k is at its position below plus the displacement\n"
+         << " sensors moving with it; sensor k is at its position below moved with the body: plus the displacement, "
+            "then turned by the orientation [rad, 2D] about the body's reference point\n"
          << "# p(k) [Pa] extrapolated from the fluid; wet(k) = 1 where the fluid's kernel sum reaches "
          << wetThreshold_ << " (else 0, and p = 0)\n";
     for (std::size_t k = 0; k < sensors_.size(); ++k) {
@@ -58,6 +58,7 @@ SurfacePressure<D>::SurfacePressure(const Dictionary& dict, const Case& c, const
     }
     out_ << "# Time";
     for (int d = 0; d < D; ++d) out_ << "  displacement_" << axes[d];
+    if (D == 2) out_ << "  orientation";
     for (std::size_t k = 0; k < sensors_.size(); ++k) out_ << "  p(" << k << ")  wet(" << k << ")";
     out_ << "\n";
 }
@@ -69,8 +70,9 @@ void SurfacePressure<D>::execute(const SimulationState<D>& state) {
     const Vec<D> moved = state.displacement(body_);
     out_ << t;
     for (int d = 0; d < D; ++d) out_ << "  " << moved[d];
+    if (D == 2) out_ << "  " << state.orientation(body_);
     for (const Vec<D>& x : sensors_) {
-        const auto sample = state.sampleSurface(body_, Vec<D>(x + moved));
+        const auto sample = state.sampleSurface(body_, state.bodyPoint(body_, x));
         const bool wet = sample.kernelSum >= wetThreshold_;
         out_ << "  " << (wet ? sample.pressure : 0.0) << "  " << (wet ? 1 : 0);
     }

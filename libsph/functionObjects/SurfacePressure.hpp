@@ -8,8 +8,9 @@
 //     (a flat wetted surface sees about 0.5); a dry sensor reads 0 (the ambient pressure).
 //     Written to postProcessing/<name>/<startTime>/<name>.dat: a header listing each sensor's
 //     position at zero displacement (as in sphGenerateDict), then per sample the time, the
-//     body's displacement (so sensor k is at its listed position plus the displacement), and
-//     per sensor p [Pa] and wet (1 or 0).
+//     body's displacement and (2D) orientation, so sensor k is at its listed position plus
+//     the displacement, turned by the orientation about the reference point, and per sensor
+//     p [Pa] and wet (1 or 0).
 // Usage (system/controlDict)
 //     functions:
 //       - type: surfacePressure

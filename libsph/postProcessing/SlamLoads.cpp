@@ -226,8 +226,18 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
             if (std::sscanf(line.c_str(), " Sensor %ld (%lf %lf)", &k, &x, &y) == 3) sensors.emplace_back(x, y);
         }
         sensorCount = sensors.size();
-        if (sensors.empty() || data.columns.size() != 3 + 2 * sensors.size())
+        if (sensors.empty() || data.columns.size() < 2 * sensors.size() + 3)
             fail(data.source + ": not the output of a 2D surfacePressure function object (sensor list and columns)");
+        // columns: Time, displacement_x, displacement_y, [orientation,] p(0), wet(0), ...
+        const std::size_t P = data.column("p(0)");
+        const bool turns = std::find(data.columns.begin(), data.columns.end(), "orientation") != data.columns.end();
+        const std::size_t angleColumn = turns ? data.column("orientation") : 0;
+        if (data.columns.size() != P + 2 * sensors.size())
+            fail(data.source + ": " + std::to_string(sensors.size()) + " sensors listed but " +
+                 std::to_string(data.columns.size() - P) + " pressure and wet columns");
+        for (const auto& row : data.rows)
+            if (turns && row[angleColumn] != 0)
+                fail(data.source + ": the body turns; sphSlamLoads reports on bodies in translation");
         const Real q = 0.5 * rho * V * V;
         std::ofstream profiles = openOutput(folder / "profiles.csv"), spray = openOutput(folder / "sprayRoot.csv"),
                       history = openOutput(folder / "sensors.csv");
@@ -250,7 +260,7 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
         std::vector<std::size_t> everWet;
         for (std::size_t k = 0; k < sensors.size(); ++k)
             for (const auto& row : data.rows)
-                if (row[4 + 2 * k] > 0) { everWet.push_back(k); break; }
+                if (row[P + 1 + 2 * k] > 0) { everWet.push_back(k); break; }
         std::vector<std::size_t> shown;
         for (int k = 0; k < 6 && !everWet.empty(); ++k) {
             const std::size_t pick = everWet[std::min(everWet.size() - 1, std::size_t(k * (everWet.size() - 1) / 5.0 + 0.5))];
@@ -268,14 +278,14 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
             const Real axis = body->referencePoint.x() + moved.x();
             long best = -1;
             history << t << "," << tau;
-            for (const std::size_t k : shown) history << "," << row[3 + 2 * k] / q;
+            for (const std::size_t k : shown) history << "," << row[P + 2 * k] / q;
             history << "\n";
             for (std::size_t k = 0; k < sensors.size(); ++k) {
-                const Real p = row[3 + 2 * k];
-                const bool wet = row[4 + 2 * k] > 0;
+                const Real p = row[P + 2 * k];
+                const bool wet = row[P + 1 + 2 * k] > 0;
                 const Vec<2> x = sensors[k] + moved;
                 const Real s = std::fabs(x.x() - axis) / (V * tau);
-                if (wet && (best < 0 || p > row[3 + 2 * best])) best = static_cast<long>(k);
+                if (wet && (best < 0 || p > row[P + 2 * best])) best = static_cast<long>(k);
                 if (wet && (std::isnan(sensorCpMax) || p / q > sensorCpMax)) sensorCpMax = p / q, sensorCpMaxTime = t;
                 if (inWindow(t)) {
                     const std::size_t b = static_cast<std::size_t>(s / bin);
@@ -289,7 +299,7 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
             if (best >= 0) {
                 const Vec<2> x = sensors[best] + moved;
                 const Real zeta = (x.y() - surface) / (V * tau);
-                spray << t << "," << tau << "," << x.x() << "," << x.y() << "," << zeta << "," << row[3 + 2 * best] / q << "\n";
+                spray << t << "," << tau << "," << x.x() << "," << x.y() << "," << zeta << "," << row[P + 2 * best] / q << "\n";
                 if (inWindow(t)) sprayWindow.push_back(zeta);
             }
         }

@@ -37,7 +37,8 @@ template <int D>
 SolidArrays<D> Simulation<D>::solidArrays(std::size_t k) {
     ParticleSet& solid = sets_[solids_[k]];
     return SolidArrays<D>{solid.data("position"), solid.data("velocity"), solid.data("density"),
-                          solid.data("pressure"), viscousVelocity_[k].data(), solid.size(), bodyAcceleration_[k]};
+                          solid.data("pressure"), viscousVelocity_[k].data(), solid.size(), bodyAcceleration_[k],
+                          particleAcceleration_[k].empty() ? nullptr : particleAcceleration_[k].data()};
 }
 
 template <int D>

@@ -261,6 +261,7 @@ template <int D>
 void Simulation<D>::readBodyMotions(const Case& c) {
     motions_.clear();
     motions_.resize(solids_.size());
+    particleAcceleration_.assign(solids_.size(), {});
     bodyAcceleration_.assign(solids_.size(), Vec<D>::Zero());
     if (!std::filesystem::exists(c.constant("bodies"))) return;
     const Dictionary dict = Dictionary::read(c.constant("bodies"), "bodies");
@@ -278,6 +279,12 @@ void Simulation<D>::readBodyMotions(const Case& c) {
         const Dictionary motion = body.subDict("motion");
         motions_[k] = makeBodyMotion<D>(motion);
         if (motions_[k] && scheme_.arkode) motion.error("type", "moving bodies need the kickDriftKick integrator");
+        if (motions_[k] && motions_[k]->rotation) {
+            auto& attributes = sets_[solids_[k]].attributes();
+            if (!attributes.count("referencePoint") || !attributes.count("displacement"))
+                motion.error("rotation", "body '" + name + "' has no referencePoint or displacement: regenerate the case with sphGenerate");
+            attributes.emplace("orientation", std::vector<Real>{0.0});  // angle turned since generation [rad]
+        }
         setBodyVelocity(k, time_);
     }
 }
@@ -287,8 +294,24 @@ void Simulation<D>::setBodyVelocity(std::size_t k, Real t) {
     if (!motions_[k]) return;
     ParticleSet& set = sets_[solids_[k]];
     const Vec<D> v = motions_[k]->velocity(t);
-    for (std::size_t i = 0; i < set.size(); ++i) set.vec<D>("velocity", i) = v;
     bodyAcceleration_[k] = motions_[k]->acceleration(t);
+    const AngularMotion* turn = motions_[k]->rotation.get();
+    if (!turn) {
+        for (std::size_t i = 0; i < set.size(); ++i) set.vec<D>("velocity", i) = v;
+        particleAcceleration_[k].clear();
+        return;
+    }
+    if constexpr (D == 2) {
+        // v_i = V + omega z x r_i,  a_i = A + alpha z x r_i - omega^2 r_i  (r_i from the reference point)
+        const Vec<D> ref = Eigen::Map<const Vec<D>>(set.attributes().at("referencePoint").data());
+        const Real omega = turn->rate(t), alpha = turn->acceleration(t);
+        particleAcceleration_[k].resize(set.size() * D);
+        for (std::size_t i = 0; i < set.size(); ++i) {
+            const Vec<D> r = set.vec<D>("position", i) - ref, zr(-r.y(), r.x());
+            set.vec<D>("velocity", i) = v + omega * zr;
+            Eigen::Map<Vec<D>>(particleAcceleration_[k].data() + i * D) = bodyAcceleration_[k] + alpha * zr - omega * omega * r;
+        }
+    }
 }
 
 template <int D>
@@ -349,6 +372,19 @@ void Simulation<D>::moveBodies(Real dt) {
         for (const char* point : {"referencePoint", "displacement"})
             if (auto ref = set.attributes().find(point); ref != set.attributes().end() && set.size() > 0)
                 for (int d = 0; d < D; ++d) ref->second[d] += moved[d];
+        if constexpr (D == 2) {
+            if (const AngularMotion* turn = motions_[k]->rotation.get()) {  // then the turn about the moved reference point
+                const Real angle = turn->angle(time_, time_ + dt), c = std::cos(angle), s = std::sin(angle);
+                const Vec<D> ref = Eigen::Map<const Vec<D>>(set.attributes().at("referencePoint").data());
+                Real* n = set.data("normal");
+                for (std::size_t i = 0; i < set.size(); ++i) {
+                    const Vec<D> r = Eigen::Map<const Vec<D>>(x + i * D) - ref, m = Eigen::Map<const Vec<D>>(n + i * D);
+                    Eigen::Map<Vec<D>>(x + i * D) = ref + Vec<D>(c * r.x() - s * r.y(), s * r.x() + c * r.y());
+                    Eigen::Map<Vec<D>>(n + i * D) = Vec<D>(c * m.x() - s * m.y(), s * m.x() + c * m.y());
+                }
+                set.attributes()["orientation"][0] += angle;
+            }
+        }
         const long outside = solidCells_[k].build(grid_, x, set.size());
         if (outside >= 0)
             fail("body '" + set.name() + "' left the domain at t = " + std::to_string(time_) + " s: enlarge domain in system/controlDict");
@@ -431,7 +467,15 @@ std::size_t Simulation<D>::solidIndex(const std::string& set) const {
 template <int D>
 typename SimulationState<D>::SurfaceSample Simulation<D>::sampleSurface(const std::string& set, const Vec<D>& x) const {
     const std::size_t k = solidIndex(set);
-    const Vec<D> g = gravity_ + bodyForce_ - bodyAcceleration_[k];
+    Vec<D> a = bodyAcceleration_[k];
+    if constexpr (D == 2) {  // a turning body: A + alpha z x r - omega^2 r at the sensor
+        if (motions_[k] && motions_[k]->rotation) {
+            const Vec<D> r = x - referencePoint(set), zr(-r.y(), r.x());
+            const Real omega = motions_[k]->rotation->rate(time_), alpha = motions_[k]->rotation->acceleration(time_);
+            a += alpha * zr - omega * omega * r;
+        }
+    }
+    const Vec<D> g = gravity_ + bodyForce_ - a;
     const ParticleSet& fluid = sets_[fluid_];
     const Real *m = fluid.data("mass"), *rho = fluid.data("density"), *p = fluid.data("pressure");
     Real sumW = 0, sumPW = 0, sumVW = 0;
@@ -445,6 +489,21 @@ typename SimulationState<D>::SurfaceSample Simulation<D>::sampleSurface(const st
     sample.kernelSum = sumVW;
     sample.pressure = sumW > 0 ? sumPW / sumW : eos_.backgroundPressure;
     return sample;
+}
+
+template <int D>
+Real Simulation<D>::orientation(const std::string& set) const {
+    const ParticleSet& solid = sets_[solids_[solidIndex(set)]];
+    const auto turned = solid.attributes().find("orientation");
+    return turned == solid.attributes().end() ? 0 : turned->second.at(0);
+}
+
+template <int D>
+Vec<D> Simulation<D>::referencePoint(const std::string& set) const {
+    const ParticleSet& solid = sets_[solids_[solidIndex(set)]];
+    const auto ref = solid.attributes().find("referencePoint");
+    if (ref == solid.attributes().end() || ref->second.size() != D) return Vec<D>::Zero();
+    return Eigen::Map<const Vec<D>>(ref->second.data());
 }
 
 template <int D>

@@ -54,6 +54,8 @@ public:
     SolidLoads<D> solidLoads(const std::string& set) const override;
     typename SimulationState<D>::SurfaceSample sampleSurface(const std::string& set, const Vec<D>& x) const override;
     Vec<D> displacement(const std::string& set) const override;
+    Real orientation(const std::string& set) const override;
+    Vec<D> referencePoint(const std::string& set) const override;
     const ParticleSet& fluid() const { return sets_[fluid_]; }
     //- Fluid-fluid and fluid-solid pairs within the support in the last step (each counted
     //  once per fluid particle that sees it)
@@ -96,6 +98,7 @@ private:
     std::vector<std::vector<Real>> viscousVelocity_;  // per solid set, see AdamiWall.hpp
     std::vector<std::unique_ptr<BodyMotion<D>>> motions_;  // per solid set: prescribed motion (nullptr: fixed)
     std::vector<Vec<D>, Eigen::aligned_allocator<Vec<D>>> bodyAcceleration_;  // per solid set
+    std::vector<std::vector<Real>> particleAcceleration_;  // per solid set, per particle when it turns
     // Mirror images across the symmetry plane of the particles within a kernel support of
     // it (the fluid's and each solid set's), rebuilt every step; the fluid sees them as
     // solid neighbours, so the plane acts as a free-slip mirror. A fluid particle that

@@ -229,6 +229,47 @@ def moving_body():
     report(failures, f"the water resists the descent: mean upward force {late:.0f} N/m > 1.03 x buoyancy {static:.0f}",
            late > 1.03 * static)
     c.clean()
+    turning_body()
+
+
+def turning_body():
+    """A block turning at 90 deg/s about its centre (1, 0.5) while it sinks at 0.1 m/s, 0.5 s."""
+    c = Case(bindir, srcdir, "hydrostaticTank")
+    c.edit("system/sphGenerateDict", "dx", "0.05")
+    c.edit("system/sphGenerateDict", "bodies",
+           "[{name: block, shape: {type: box, min: [0.8, 0.4], max: [1.2, 0.6]}, referencePoint: [1, 0.5]}]")
+    c.edit("system/controlDict", "endTime", "0.5")
+    c.edit("system/controlDict", "writeInterval", "0.5")
+    c.edit("system/controlDict", "functions",
+           "[{type: surfacePressure, body: block, points: [[1.2, 0.5]], writeInterval: 0.5}]")
+    c.write("constant/bodies", "bodies:\n  - name: block\n    motion: {type: constantVelocity, velocity: [0, -0.1], "
+                               "rotation: {type: constantRate, rate: 90}}\n")
+    c.run("sphGenerate")
+    c.run("sphSolve")
+    start, end = c.read("0/block.vtp"), c.read(c.times("block")[-1][1])
+    # expected: about the moved centre (1, 0.45), turned by 45 degrees
+    a = np.pi / 4
+    r = start["x"][:, :2] - [1, 0.5]
+    expected = np.c_[np.cos(a) * r[:, 0] - np.sin(a) * r[:, 1], np.sin(a) * r[:, 0] + np.cos(a) * r[:, 1]] + [1, 0.45]
+    got = end["x"][:, :2]
+    # match by nearest point (the set is reordered by cells)
+    err = max(np.min(np.linalg.norm(got - e, axis=1)) for e in expected)
+    report(failures, f"the block turned 45 degrees about its moving centre (largest position error {err:.1e} m)",
+           err < 1e-9 and len(got) == len(expected))
+    n0 = start["normal"][:, :2]
+    n_expected = np.c_[np.cos(a) * n0[:, 0] - np.sin(a) * n0[:, 1], np.sin(a) * n0[:, 0] + np.cos(a) * n0[:, 1]]
+    order = [int(np.argmin(np.linalg.norm(got - e, axis=1))) for e in expected]
+    nerr = np.abs(end["normal"][order, :2] - n_expected).max()
+    report(failures, f"its normals turned with it ({nerr:.1e})", nerr < 1e-9)
+    v = end["velocity"][order, :2]
+    rr = got[order] - [1, 0.45]
+    v_expected = np.c_[-np.pi / 2 * rr[:, 1], np.pi / 2 * rr[:, 0]] + [0, -0.1]
+    verr = np.abs(v - v_expected).max()
+    report(failures, f"particle velocities V + omega z x r ({verr:.1e} m/s)", verr < 1e-9)
+    rows = open(os.path.join(c.root, "postProcessing", "surfacePressure", "0", "surfacePressure.dat")).read().splitlines()
+    last = [float(w) for w in rows[-1].split()]
+    report(failures, f"the sensor file records the turn ({last[3]:.6f} rad)", abs(last[3] - a) < 1e-9)
+    c.clean()
 
 
 def symmetry_plane():

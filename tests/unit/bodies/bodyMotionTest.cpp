@@ -52,6 +52,21 @@ TEST(bodyMotion, surfaceVelocitySlidesInPlace) {
     EXPECT_FALSE(m->translates());
 }
 
+TEST(bodyMotion, rotationsAreExact) {
+    const auto m = motionOf("{type: constantVelocity, velocity: [0, 0], rotation: {type: sinusoidal, amplitude: 10, "
+                            "frequency: 0.5, phase: 90}}");
+    ASSERT_TRUE(m->rotation);
+    const double A = 10 * M_PI / 180, w = M_PI, phi = M_PI / 2;
+    double angle = 0;
+    for (int k = 0; k < 300; ++k) angle += m->rotation->angle(k * 1e-3, (k + 1) * 1e-3);
+    EXPECT_NEAR(angle, A * (std::sin(w * 0.3 + phi) - std::sin(phi)), 1e-12);
+    EXPECT_NEAR(m->rotation->rate(0.3), A * w * std::cos(w * 0.3 + phi), 1e-12);
+    EXPECT_NEAR(m->rotation->acceleration(0.3), -A * w * w * std::sin(w * 0.3 + phi), 1e-12);
+    const auto c = motionOf("{type: velocityTable, times: [0], velocities: [[0, -1]], rotation: {type: constantRate, rate: 45}}");
+    EXPECT_NEAR(c->rotation->angle(0, 2), M_PI / 2, 1e-15);
+    EXPECT_FALSE(motionOf("{type: constantVelocity, velocity: [0, -5]}")->rotation);
+}
+
 TEST(bodyMotion, constantAndFixed) {
     EXPECT_NEAR(motionOf("{type: constantVelocity, velocity: [1, -5]}")->displacement(0.2, 0.5).y(), -1.5, 1e-12);
     EXPECT_EQ(motionOf("{type: fixed}"), nullptr);
