@@ -35,11 +35,11 @@
                at t = 0.2 s: L1 errors over -0.4 <= x <= 0.4 of density < 0.025, velocity < 0.04,
                pressure < 0.03, internal energy < 0.05 (measured 0.015, 0.027, 0.018, 0.033);
                shock and contact within 3 h of the exact positions; total energy drift < 1e-10
-  lidDrivenCavity  the lidDrivenCavity tutorial at dx = 0.02 m (Re = 100, the lid a body with
-               surfaceVelocity, 20 s): the lid stays in place; the centreline velocity extrema,
-               averaged over the last 10 s, within 10% of Ghia, Ghia & Shin 1982 (measured
-               -6.3%, -5.4%, -8.3%; the issue's target is 5%; the cubic spline at 1.3 dx,
-               a broken viscous set-up, is 23-49% off)
+  lidDrivenCavity  the lidDrivenCavity tutorial as it is (dx = 0.01 m, Re = 100, the lid a
+               body with surfaceVelocity, 20 s; about 2 minutes): the lid stays in place; the
+               centreline velocity extrema, averaged over the last 10 s, within 5% of Ghia,
+               Ghia & Shin 1982 (measured -3.1%, -1.3%, -2.7%; the cubic spline at 1.3 dx is
+               23-49% off at dx = 0.02 m)
   poiseuille   start-up of a periodic channel flow (poiseuilleFlow, 20 particles across, to
                0.3 s): velocity within 1% of u_max of the series solution at every write
 Usage: solverRegression.py <bin dir> <source dir> <test>
@@ -425,11 +425,10 @@ def shock_tube():
 
 def lid_driven_cavity():
     c = Case(bindir, srcdir, "lidDrivenCavity")
-    c.edit("system/sphGenerateDict", "dx", "0.02")
     c.run("sphGenerate")
     c.run("sphSolve")
     x = c.read(c.times("lid")[-1][1])["x"]
-    report(failures, "the lid stays in place", abs(x[:, 1].min() - 1.01) < 1e-9)
+    report(failures, "the lid stays in place", abs(x[:, 1].min() - 1.005) < 1e-9)
     out = subprocess.run(["/usr/bin/python3", os.path.join(c.root, "ghia.py"), c.root, "--average", "10", "--no-plot"],
                          capture_output=True, text=True, check=True).stdout
     print(out, end="")
@@ -437,7 +436,7 @@ def lid_driven_cavity():
     for line in out.splitlines():
         if "(Ghia" in line:
             error = abs(float(line.split(":")[-1].strip().rstrip("%")))
-            report(failures, f"{line.split()[0]} within 10% of Ghia et al. ({error:.1f}%)", error < 10)
+            report(failures, f"{line.split()[0]} within 5% of Ghia et al. ({error:.1f}%)", error < 5)
             found += 1
     report(failures, "three extrema found", found == 3)
     c.clean()
