@@ -429,7 +429,7 @@ def lid_driven_cavity():
     c.run("sphSolve")
     x = c.read(c.times("lid")[-1][1])["x"]
     report(failures, "the lid stays in place", abs(x[:, 1].min() - 1.005) < 1e-9)
-    out = subprocess.run(["/usr/bin/python3", os.path.join(c.root, "ghia.py"), c.root, "--average", "10", "--no-plot"],
+    out = subprocess.run(["/usr/bin/python3", os.path.join(srcdir, "etc", "postProcessing", "cavityCentrelines.py"), c.root, "--average", "10", "--no-plot"],
                          capture_output=True, text=True, check=True).stdout
     print(out, end="")
     found = 0

@@ -1,10 +1,14 @@
 #!/usr/bin/python3
-"""Centreline velocities of the lid-driven cavity against Ghia, Ghia & Shin (1982, J. Comput.
-Phys. 48, 387), Re = 100: u along the vertical centreline x = 0.5 and v along the horizontal
-centreline y = 0.5, from the probes of the latest sample (or the mean over --average seconds
-at the end), their extrema against Ghia's, and the whole profiles (cavity.png, cavity.csv).
+"""Centreline velocities of a lid-driven cavity (the lidDrivenCavity and shearCavity
+tutorials): u along the vertical centreline and v along the horizontal one, from the probes
+verticalCentreline and horizontalCentreline of the latest sample (or the mean over
+--average seconds at the end), scaled by the cavity's size L and the lid speed U; their
+extrema, against Ghia, Ghia & Shin (1982, J. Comput. Phys. 48, 387) at Re = 100
+(--reference ghia100), and the symmetry of v about x = L/2 (exact for Stokes flow, Re -> 0).
+Writes cavity.png and cavity.csv.
 
-Usage: ghia.py [case] [--average S] [--no-plot]
+Usage: cavityCentrelines.py [case] [--length L] [--speed U] [--reference ghia100|none]
+                            [--average S] [--no-plot]
 """
 import argparse
 import glob
@@ -58,20 +62,33 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("case", nargs="?", default=".")
     ap.add_argument("--average", type=float, default=0.0)
+    ap.add_argument("--length", type=float, default=1.0)
+    ap.add_argument("--speed", type=float, default=1.0)
+    ap.add_argument("--reference", choices=["ghia100", "none"], default="ghia100")
     ap.add_argument("--no-plot", action="store_true")
     a = ap.parse_args()
     pv, u, t = probes(a.case, "verticalCentreline", 0, a.average)
     ph, v, _ = probes(a.case, "horizontalCentreline", 1, a.average)
-    y, x = pv[:, 1], ph[:, 0]
+    y, x = pv[:, 1] / a.length, ph[:, 0] / a.length
+    u, v = u / a.speed, v / a.speed
     found = {"u_min": extremum(y, u, "min"), "v_max": extremum(x, v, "max"), "v_min": extremum(x, v, "min")}
-    print(f"t = {t:g} s (mean over the last {a.average:g} s)")
+    print(f"t = {t:g} s (mean over the last {a.average:g} s); velocities over U = {a.speed:g} m/s, "
+          f"positions over L = {a.length:g} m")
+    ghia = a.reference == "ghia100"
     for key, (value, at) in found.items():
-        ref, ref_at = EXTREMA[key]
-        print(f"{key} = {value:.5f} at {at:.4f} (Ghia {ref:.5f} at {ref_at:.4f}): {100 * (value / ref - 1):+.1f}%")
+        if ghia:
+            ref, ref_at = EXTREMA[key]
+            print(f"{key} = {value:.5f} at {at:.4f} (Ghia {ref:.5f} at {ref_at:.4f}): {100 * (value / ref - 1):+.1f}%")
+        else:
+            print(f"{key} = {value:.5f} at {at:.4f}")
+    (vmax, xmax), (vmin, xmin) = found["v_max"], found["v_min"]
+    print(f"symmetry of v about x = 1/2: v_max + v_min = {vmax + vmin:+.5f} ({100 * (vmax + vmin) / vmax:+.1f}% of v_max), "
+          f"x(v_max) + x(v_min) - 1 = {xmax + xmin - 1:+.4f}")
     u_ghia = np.interp(y, GHIA_Y[::-1], GHIA_U[::-1])
     v_ghia = np.interp(x, GHIA_X[::-1], GHIA_V[::-1])
-    print(f"rms difference from Ghia along the centrelines: u {np.sqrt(np.mean((u - u_ghia) ** 2)):.4f}, "
-          f"v {np.sqrt(np.mean((v - v_ghia) ** 2)):.4f} (U = 1)")
+    if ghia:
+        print(f"rms difference from Ghia along the centrelines: u {np.sqrt(np.mean((u - u_ghia) ** 2)):.4f}, "
+              f"v {np.sqrt(np.mean((v - v_ghia) ** 2)):.4f} (over U)")
     with open(os.path.join(a.case, "cavity.csv"), "w") as out:
         out.write("s,u_on_x0.5,v_on_y0.5\n")
         for k in range(len(y)):
@@ -82,16 +99,18 @@ def main():
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(1, 2, figsize=(10, 4.5))
         ax[0].plot(u, y, "o-", ms=3, label="SPH")
-        ax[0].plot(GHIA_U, GHIA_Y, "ks", ms=4, mfc="none", label="Ghia et al. 1982")
-        ax[0].set_xlabel("u [m/s] on x = 0.5")
-        ax[0].set_ylabel("y [m]")
+        if ghia:
+            ax[0].plot(GHIA_U, GHIA_Y, "ks", ms=4, mfc="none", label="Ghia et al. 1982")
+        ax[0].set_xlabel("u / U on x = L/2")
+        ax[0].set_ylabel("y / L")
         ax[1].plot(x, v, "o-", ms=3, label="SPH")
-        ax[1].plot(GHIA_X, GHIA_V, "ks", ms=4, mfc="none", label="Ghia et al. 1982")
-        ax[1].set_xlabel("x [m]")
-        ax[1].set_ylabel("v [m/s] on y = 0.5")
+        if ghia:
+            ax[1].plot(GHIA_X, GHIA_V, "ks", ms=4, mfc="none", label="Ghia et al. 1982")
+        ax[1].set_xlabel("x / L")
+        ax[1].set_ylabel("v / U on y = L/2")
         for axis in ax:
             axis.legend()
-        fig.suptitle(f"Lid-driven cavity, Re = 100, t = {t:g} s")
+        fig.suptitle(f"Lid-driven cavity, t = {t:g} s")
         fig.tight_layout()
         fig.savefig(os.path.join(a.case, "cavity.png"), dpi=110)
     return 0
