@@ -33,6 +33,15 @@ keys:
                 no-slip condition, their positions do not change
               keys:
                 velocity: {type: vector, unit: m/s, required: true, doc: the surface's velocity (tangential to it)}
+                slidingPart:
+                  type: dict
+                  optional: true
+                  doc: >-
+                    the box holding the particles that slide; the others are at rest (a lid
+                    that reaches over the side walls slides only between them). Absent - all
+                  keys:
+                    min: {type: vector, unit: m, required: true, doc: lower corner}
+                    max: {type: vector, unit: m, required: true, doc: upper corner}
             velocityTable:
               doc: >-
                 translation with the velocity interpolated linearly between rows; before the

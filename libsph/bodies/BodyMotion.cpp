@@ -23,14 +23,19 @@ private:
 template <int D>
 class SurfaceVelocity : public BodyMotion<D> {
 public:
-    explicit SurfaceVelocity(const Vec<D>& v) : v_(v) {}
+    SurfaceVelocity(const Vec<D>& v, const Vec<D>& lo, const Vec<D>& hi) : v_(v), lo_(lo), hi_(hi) {}
     Vec<D> velocity(Real) const override { return v_; }
     Vec<D> acceleration(Real) const override { return Vec<D>::Zero(); }
     Vec<D> displacement(Real, Real) const override { return Vec<D>::Zero(); }
     bool translates() const override { return false; }
+    Vec<D> velocityAt(const Vec<D>& x, Real) const override {
+        for (int d = 0; d < D; ++d)
+            if (x[d] < lo_[d] || x[d] > hi_[d]) return Vec<D>::Zero();
+        return v_;
+    }
 
 private:
-    Vec<D> v_;
+    Vec<D> v_, lo_, hi_;
 };
 
 template <int D>
@@ -122,7 +127,14 @@ template <int D>
 std::unique_ptr<BodyMotion<D>> makeTranslation(const Dictionary& motion) {
     const std::string type = motion.word("type");
     if (type == "constantVelocity") return std::make_unique<ConstantVelocity<D>>(motion.vector<D>("velocity"));
-    if (type == "surfaceVelocity") return std::make_unique<SurfaceVelocity<D>>(motion.vector<D>("velocity"));
+    if (type == "surfaceVelocity") {
+        Vec<D> lo = Vec<D>::Constant(-HUGE_VAL), hi = Vec<D>::Constant(HUGE_VAL);
+        if (motion.has("slidingPart")) {
+            const Dictionary part = motion.subDict("slidingPart");
+            lo = part.vector<D>("min"), hi = part.vector<D>("max");
+        }
+        return std::make_unique<SurfaceVelocity<D>>(motion.vector<D>("velocity"), lo, hi);
+    }
     if (type == "velocityTable") {
         const std::vector<Real> t = motion.scalarList("times");
         const std::vector<Vec<D>> v = motion.vectorList<D>("velocities");

@@ -46,6 +46,12 @@ public:
     virtual Vec<D> displacement(Real t0, Real t1) const { return (t1 - t0) * velocity(0.5 * (t0 + t1)); }
     //- Whether the body moves through the fluid (false: only its surface slides)
     virtual bool translates() const { return true; }
+    //- The velocity of the body's particle at x (before any turn): velocity(t), except
+    //  where only part of a surface slides
+    virtual Vec<D> velocityAt(const Vec<D>& x, Real t) const {
+        (void)x;
+        return velocity(t);
+    }
     //- The turning about the reference point (nullptr: none)
     std::unique_ptr<AngularMotion> rotation;
 };

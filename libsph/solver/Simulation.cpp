@@ -297,7 +297,8 @@ void Simulation<D>::setBodyVelocity(std::size_t k, Real t) {
     bodyAcceleration_[k] = motions_[k]->acceleration(t);
     const AngularMotion* turn = motions_[k]->rotation.get();
     if (!turn) {
-        for (std::size_t i = 0; i < set.size(); ++i) set.vec<D>("velocity", i) = v;
+        for (std::size_t i = 0; i < set.size(); ++i)
+            set.vec<D>("velocity", i) = motions_[k]->translates() ? v : motions_[k]->velocityAt(set.vec<D>("position", i), t);
         particleAcceleration_[k].clear();
         return;
     }

@@ -40,6 +40,9 @@
                centreline velocity extrema, averaged over the last 10 s, within 5% of Ghia,
                Ghia & Shin 1982 (measured -3.1%, -1.3%, -2.7%; the cubic spline at 1.3 dx is
                23-49% off at dx = 0.02 m)
+  shearCavity  Liu & Liu's shear cavity (Re = 1, 40 x 40, 3 s): the horizontal centreline's v
+               is symmetric about x = L/2 as for Stokes flow: v_max + v_min within 6% of v_max
+               and their positions within 0.01 L of mirror images (measured 3.8%, 0.0016 L)
   poiseuille   start-up of a periodic channel flow (poiseuilleFlow, 20 particles across, to
                0.3 s): velocity within 1% of u_max of the series solution at every write
 Usage: solverRegression.py <bin dir> <source dir> <test>
@@ -442,7 +445,23 @@ def lid_driven_cavity():
     c.clean()
 
 
-{"lidDrivenCavity": lid_driven_cavity, "shockTube": shock_tube, "wedgeEntry": wedge_entry, "symmetryPlane": symmetry_plane, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
+def shear_cavity():
+    c = Case(bindir, srcdir, "shearCavity")
+    c.run("sphGenerate")
+    c.run("sphSolve")
+    out = subprocess.run(["/usr/bin/python3", os.path.join(srcdir, "etc", "postProcessing", "cavityCentrelines.py"), c.root,
+                          "--length", "1e-3", "--speed", "1e-3", "--reference", "none", "--average", "1", "--no-plot"],
+                         capture_output=True, text=True, check=True).stdout
+    print(out, end="")
+    line = [l for l in out.splitlines() if l.startswith("symmetry")][0]
+    share = abs(float(line.split("(")[1].split("%")[0]))
+    shift = abs(float(line.split("=")[-1]))
+    report(failures, f"v symmetric in value about x = L/2 ({share:.1f}% of v_max < 6%)", share < 6)
+    report(failures, f"and in position ({shift:.4f} L < 0.01 L)", shift < 0.01)
+    c.clean()
+
+
+{"shearCavity": shear_cavity, "lidDrivenCavity": lid_driven_cavity, "shockTube": shock_tube, "wedgeEntry": wedge_entry, "symmetryPlane": symmetry_plane, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up}[which]()
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)

@@ -50,6 +50,9 @@ TEST(bodyMotion, surfaceVelocitySlidesInPlace) {
     EXPECT_EQ(m->displacement(0, 1).norm(), 0.0);
     EXPECT_EQ(m->velocity(3).x(), 1.0);
     EXPECT_FALSE(m->translates());
+    const auto part = motionOf("{type: surfaceVelocity, velocity: [1, 0], slidingPart: {min: [0, 0], max: [1, 2]}}");
+    EXPECT_EQ(part->velocityAt(Vec<2>(0.5, 1.01), 0).x(), 1.0);   // between the walls
+    EXPECT_EQ(part->velocityAt(Vec<2>(1.02, 1.01), 0).x(), 0.0);  // over a side wall: at rest
 }
 
 TEST(bodyMotion, rotationsAreExact) {
