@@ -102,28 +102,6 @@ private:
 };
 
 template <int D>
-std::unique_ptr<BodyMotion<D>> makeTranslation(const Dictionary& motion);
-
-}  // namespace
-
-template <int D>
-std::unique_ptr<BodyMotion<D>> makeBodyMotion(const Dictionary& motion) {
-    std::unique_ptr<BodyMotion<D>> m = makeTranslation<D>(motion);
-    if (!m || !motion.has("rotation")) return m;
-    if (D != 2) motion.error("rotation", "rotating bodies are 2D so far");
-    const Dictionary turn = motion.subDict("rotation");
-    const Real degree = M_PI / 180;
-    if (turn.word("type") == "constantRate")
-        m->rotation = std::make_unique<ConstantRate>(turn.scalar("rate") * degree);
-    else
-        m->rotation = std::make_unique<SinusoidalTurn>(turn.scalar("amplitude") * degree, turn.scalar("frequency"),
-                                                       turn.scalar("phase") * degree);
-    return m;
-}
-
-namespace {
-
-template <int D>
 std::unique_ptr<BodyMotion<D>> makeTranslation(const Dictionary& motion) {
     const std::string type = motion.word("type");
     if (type == "constantVelocity") return std::make_unique<ConstantVelocity<D>>(motion.vector<D>("velocity"));
@@ -153,6 +131,22 @@ std::unique_ptr<BodyMotion<D>> makeTranslation(const Dictionary& motion) {
 }
 
 }  // namespace
+
+template <int D>
+std::unique_ptr<BodyMotion<D>> makeBodyMotion(const Dictionary& motion) {
+    std::unique_ptr<BodyMotion<D>> m = makeTranslation<D>(motion);
+    if (!m || !motion.has("rotation")) return m;
+    if (D != 2) motion.error("rotation", "rotating bodies are 2D so far");
+    const Dictionary turn = motion.subDict("rotation");
+    const Real degree = M_PI / 180;
+    if (turn.word("type") == "constantRate")
+        m->rotation = std::make_unique<ConstantRate>(turn.scalar("rate") * degree);
+    else
+        m->rotation = std::make_unique<SinusoidalTurn>(turn.scalar("amplitude") * degree, turn.scalar("frequency"),
+                                                       turn.scalar("phase") * degree);
+    return m;
+}
+
 
 template std::unique_ptr<BodyMotion<1>> makeBodyMotion<1>(const Dictionary&);
 template std::unique_ptr<BodyMotion<2>> makeBodyMotion<2>(const Dictionary&);

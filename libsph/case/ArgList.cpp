@@ -76,37 +76,45 @@ std::vector<TimeFolder> ArgList::selectTimes(const Case& c) const {
     return times;
 }
 
-std::vector<TimeFolder> selectTimes(const std::vector<TimeFolder>& times, const std::string& spec) {
+std::vector<std::pair<Real, Real>> parseTimeRanges(const std::string& spec) {
     auto number = [&](const std::string& s) {
         char* end = nullptr;
         const Real v = std::strtod(s.c_str(), &end);
         if (s.empty() || *end != '\0') fail("-time '" + spec + "': '" + s + "' is not a time value");
         return v;
     };
-    std::vector<TimeFolder> result;
+    std::vector<std::pair<Real, Real>> ranges;
     std::stringstream items(spec);
     std::string item;
     while (std::getline(items, item, ',')) {
         const auto colon = item.find(':');
-        Real lo, hi;
         if (colon == std::string::npos) {
-            lo = hi = number(item);
+            const Real t = number(item);
+            ranges.emplace_back(t, t);
         } else {
             const std::string a = item.substr(0, colon), b = item.substr(colon + 1);
-            lo = a.empty() ? -HUGE_VAL : number(a);
-            hi = b.empty() ? HUGE_VAL : number(b);
+            ranges.emplace_back(a.empty() ? -HUGE_VAL : number(a), b.empty() ? HUGE_VAL : number(b));
         }
+    }
+    return ranges;
+}
+
+bool inTimeRanges(const std::vector<std::pair<Real, Real>>& ranges, Real t) {
+    for (const auto& [lo, hi] : ranges) {
         Real scale = 1;
         for (const Real end : {lo, hi})
             if (std::isfinite(end)) scale = std::max(scale, std::fabs(end));
         const Real tolerance = 1e-12 * scale;
-        for (const auto& t : times)
-            if (t.value >= lo - tolerance && t.value <= hi + tolerance) {
-                bool seen = false;
-                for (const auto& r : result) seen = seen || r.name == t.name;
-                if (!seen) result.push_back(t);
-            }
+        if (t >= lo - tolerance && t <= hi + tolerance) return true;
     }
+    return false;
+}
+
+std::vector<TimeFolder> selectTimes(const std::vector<TimeFolder>& times, const std::string& spec) {
+    const auto ranges = parseTimeRanges(spec);
+    std::vector<TimeFolder> result;
+    for (const auto& t : times)
+        if (inTimeRanges(ranges, t.value)) result.push_back(t);
     std::sort(result.begin(), result.end(), [](const auto& a, const auto& b) { return a.value < b.value; });
     return result;
 }

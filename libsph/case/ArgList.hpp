@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sph {
@@ -44,5 +45,9 @@ private:
 
 //- Times chosen by a -time specification: comma-separated values and ranges 'a:b', ':b', 'a:'
 std::vector<TimeFolder> selectTimes(const std::vector<TimeFolder>& times, const std::string& spec);
+//- The ranges of a -time specification, [lo, hi] each (a single value t: [t, t])
+std::vector<std::pair<Real, Real>> parseTimeRanges(const std::string& spec);
+//- Whether t lies in one of the ranges (to round-off of the ranges' ends)
+bool inTimeRanges(const std::vector<std::pair<Real, Real>>& ranges, Real t);
 
 }  // namespace sph

@@ -50,19 +50,24 @@ public:
     //- The angle a body set has turned about its reference point since it was generated
     //  (2D, counterclockwise [rad]; zero for walls and bodies that do not turn)
     virtual Real orientation(const std::string& set) const = 0;
-    //- Where a point of a body set, given where it was at generation, is now
-    Vec<D> bodyPoint(const std::string& set, const Vec<D>& generated) const {
-        const Vec<D> moved = displacement(set);
-        if constexpr (D == 2) {
-            const Real angle = orientation(set);
-            if (angle != 0) {
-                const Vec<D> ref = referencePoint(set), r = generated + moved - ref;
-                const Real c = std::cos(angle), s = std::sin(angle);
-                return ref + Vec<D>(c * r.x() - s * r.y(), s * r.x() + c * r.y());
+    //- A body set's motion since generation: moved by displacement, then turned by angle
+    //  (2D) about its reference point now
+    struct BodyFrame {
+        Vec<D> moved, reference;
+        Real angle = 0;
+        //- Where a point of the body, given where it was at generation, is now
+        Vec<D> operator()(const Vec<D>& generated) const {
+            if constexpr (D == 2) {
+                if (angle != 0) {
+                    const Vec<D> r = generated + moved - reference;
+                    const Real c = std::cos(angle), s = std::sin(angle);
+                    return reference + Vec<D>(c * r.x() - s * r.y(), s * r.x() + c * r.y());
+                }
             }
+            return generated + moved;
         }
-        return generated + moved;
-    }
+    };
+    BodyFrame bodyFrame(const std::string& set) const { return {displacement(set), referencePoint(set), orientation(set)}; }
     //- A body set's reference point now (walls: the origin)
     virtual Vec<D> referencePoint(const std::string& set) const = 0;
 };

@@ -39,8 +39,9 @@ SurfacePressure<D>::SurfacePressure(const Dictionary& dict, const Case& c, const
         }
     }
     if (sensors_.empty()) dict.error("points", "no sensors: give points, lines or arcs");
+    const auto frame = state.bodyFrame(body_);
     for (std::size_t k = 0; k < sensors_.size(); ++k)
-        if (!state.inDomain(state.bodyPoint(body_, sensors_[k])))
+        if (!state.inDomain(frame(sensors_[k])))
             dict.error("points", "sensor " + std::to_string(k) + " lies outside the domain of the particles");
     wetThreshold_ = dict.scalar("wetThreshold");
     schedule_ = SampleSchedule(dict.has("writeInterval") ? dict.scalar("writeInterval") : 0);
@@ -67,12 +68,12 @@ template <int D>
 void SurfacePressure<D>::execute(const SimulationState<D>& state) {
     const Real t = state.time();
     if (!schedule_.due(t)) return;
-    const Vec<D> moved = state.displacement(body_);
+    const auto frame = state.bodyFrame(body_);
     out_ << t;
-    for (int d = 0; d < D; ++d) out_ << "  " << moved[d];
-    if (D == 2) out_ << "  " << state.orientation(body_);
+    for (int d = 0; d < D; ++d) out_ << "  " << frame.moved[d];
+    if (D == 2) out_ << "  " << frame.angle;
     for (const Vec<D>& x : sensors_) {
-        const auto sample = state.sampleSurface(body_, state.bodyPoint(body_, x));
+        const auto sample = state.sampleSurface(body_, frame(x));
         const bool wet = sample.kernelSum >= wetThreshold_;
         out_ << "  " << (wet ? sample.pressure : 0.0) << "  " << (wet ? 1 : 0);
     }

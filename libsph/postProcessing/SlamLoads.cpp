@@ -52,34 +52,6 @@ std::ofstream openOutput(const std::filesystem::path& file) {
     return out;
 }
 
-// The time ranges of -time, as [lo, hi] pairs
-std::vector<std::pair<Real, Real>> parseRanges(const std::string& spec) {
-    std::vector<std::pair<Real, Real>> ranges;
-    if (spec.empty()) return ranges;
-    std::stringstream items(spec);
-    std::string item;
-    auto number = [&](const std::string& s) {
-        char* end = nullptr;
-        const Real v = std::strtod(s.c_str(), &end);
-        if (s.empty() || *end != '\0') fail("-time '" + spec + "': '" + s + "' is not a time value");
-        return v;
-    };
-    while (std::getline(items, item, ',')) {
-        const auto colon = item.find(':');
-        if (colon == std::string::npos) fail("-time '" + spec + "': sphSlamLoads takes ranges a:b, :b or a:");
-        const std::string a = item.substr(0, colon), b = item.substr(colon + 1);
-        ranges.emplace_back(a.empty() ? -HUGE_VAL : number(a), b.empty() ? HUGE_VAL : number(b));
-    }
-    return ranges;
-}
-
-bool inRanges(const std::vector<std::pair<Real, Real>>& ranges, Real t) {
-    if (ranges.empty()) return true;
-    for (const auto& [lo, hi] : ranges)
-        if (t >= lo && t <= hi) return true;
-    return false;
-}
-
 }  // namespace
 
 std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& options) {
@@ -136,12 +108,13 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
         diameter = body->shape->featureSize();
     }
 
-    const auto ranges = parseRanges(options.timeRanges);
+    const auto ranges = parseTimeRanges(options.timeRanges);
+    auto inRanges = [&](Real t) { return ranges.empty() || inTimeRanges(ranges, t); };
     const FunctionObjectData forces = FunctionObjectData::read(c, dict.word("forces"), options.latestRunOnly);
     const std::size_t fp = forces.column(bodyName + ":Fp_y"), fv = forces.column(bodyName + ":Fv_y");
     std::vector<Real> time, force;
     for (const auto& row : forces.rows)
-        if (row[0] - t0 > 0 && inRanges(ranges, row[0])) {
+        if (row[0] - t0 > 0 && inRanges(row[0])) {
             time.push_back(row[0]);
             force.push_back(factor * (row[fp] + row[fv]));
         }
@@ -273,7 +246,7 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
         for (std::size_t r = 0; r < data.rows.size(); ++r) {
             const auto& row = data.rows[r];
             const Real t = row[0], tau = t - t0;
-            if (tau <= 0 || !inRanges(ranges, t)) continue;
+            if (tau <= 0 || !inRanges(t)) continue;
             const Vec<2> moved(row[1], row[2]);
             const Real axis = body->referencePoint.x() + moved.x();
             long best = -1;

@@ -220,6 +220,26 @@ void computeDensitySum(const RatesInput<D>& in, bool normalised, Real* density, 
     list.overflow = overflow;
 }
 
+//- The factor of grad_i W_ij between fluid particles i and j in the momentum and energy
+//  equations: the pressure-gradient factor s_ij, plus the artificial viscosity Pi_ij when
+//  it is on (VT artificial); xi, vi are particle i's position and velocity
+template <int D, PressureGradientForm PG, ViscosityType VT>
+inline Real fluidPairFactor(const RatesInput<D>& in, std::size_t i, std::size_t j, const Eigen::Map<const Vec<D>>& xi,
+                            const Eigen::Map<const Vec<D>>& vi) {
+    const FluidArrays<D>& f = in.fluid;
+    Real s = PressureGradient<PG>::factor(f.p[i], f.rho[i], f.p[j], f.rho[j]);
+    if constexpr (VT == ViscosityType::artificial) {
+        if (in.viscosity) {
+            Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
+            in.grid->minimumImage(rIJ);
+            const Real cIJ = f.c ? 0.5 * (f.c[i] + f.c[j]) : in.artificial.c;
+            s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval(), rIJ, rIJ.squaredNorm(),
+                                               f.rho[i], f.rho[j], cIJ);
+        }
+    }
+    return s;
+}
+
 //- dv / dt of every fluid particle: pressure gradient + viscosity + gravity, over the
 //  neighbours the density pass recorded. VT laminar uses in.laminar; artificial uses
 //  in.artificial when in.viscosity. With Energy, also the energy equation
@@ -242,16 +262,7 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             const std::size_t j = static_cast<std::size_t>(list.fluidIndex[i * C + k]);
             const Eigen::Map<const Vec<D>> gradW(list.fluidGradW.data() + (i * C + k) * D);
             const Real rhoJ = f.rho[j];
-            Real s = PressureGradient<PG>::factor(pI, rhoI, f.p[j], rhoJ);
-            if constexpr (VT == ViscosityType::artificial) {
-                if (in.viscosity) {
-                    Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
-                    in.grid->minimumImage(rIJ);
-                    const Real cIJ = f.c ? 0.5 * (f.c[i] + f.c[j]) : in.artificial.c;
-                    s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval(), rIJ,
-                                                       rIJ.squaredNorm(), rhoI, rhoJ, cIJ);
-                }
-            }
+            const Real s = fluidPairFactor<D, PG, VT>(in, i, j, xi, vi);
             if constexpr (Energy) de += 0.5 * f.m[j] * s * (vi - Eigen::Map<const Vec<D>>(f.v + j * D)).dot(gradW);
             if constexpr (VT == ViscosityType::laminar) {
                 Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
@@ -293,31 +304,22 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
 
 //- The energy equation's pair sum with a vector field w in place of the velocity,
 //    r_i(w) = 1/2 sum_j m_j (s_ij + Pi_ij) w_ij . grad_i W_ij,
-//  the factors s_ij + Pi_ij exactly those of computeAcceleration on the same input (fluid
+//  the factors exactly those of computeAcceleration on the same input (fluidPairFactor; fluid
 //  pairs: a gas runs without walls). The energy rate is linear in w, so the kicks can take
 //  it at the mid-kick velocity v + dt/4 a: r(v) + dt/4 r(a), which makes each kick conserve
 //  kinetic + internal energy to round-off (Simulation::step).
-template <int D, class Kernel, PressureGradientForm PG>
+template <int D, class Kernel, PressureGradientForm PG, ViscosityType VT>
 void computeEnergyRateOf(const RatesInput<D>& in, const NeighbourList<D>& list, const Real* w, Real* out) {
     const FluidArrays<D>& f = in.fluid;
     const std::size_t C = list.capacity;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < f.n; ++i) {
         const Eigen::Map<const Vec<D>> xi(f.x + i * D), vi(f.v + i * D), wi(w + i * D);
-        const Real rhoI = f.rho[i], pI = f.p[i];
         Real r = 0;
         for (std::int32_t k = 0; k < list.fluidCount[i]; ++k) {
             const std::size_t j = static_cast<std::size_t>(list.fluidIndex[i * C + k]);
             const Eigen::Map<const Vec<D>> gradW(list.fluidGradW.data() + (i * C + k) * D);
-            const Real rhoJ = f.rho[j];
-            Real s = PressureGradient<PG>::factor(pI, rhoI, f.p[j], rhoJ);
-            if (in.viscosity) {
-                Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
-                in.grid->minimumImage(rIJ);
-                const Real cIJ = f.c ? 0.5 * (f.c[i] + f.c[j]) : in.artificial.c;
-                s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval(), rIJ,
-                                                   rIJ.squaredNorm(), rhoI, rhoJ, cIJ);
-            }
+            const Real s = fluidPairFactor<D, PG, VT>(in, i, j, xi, vi);
             r += 0.5 * f.m[j] * s * (wi - Eigen::Map<const Vec<D>>(w + j * D)).dot(gradW);
         }
         out[i] = r;

@@ -93,9 +93,14 @@ void Simulation<D>::bindScheme() {
                     computeDensityRate<D, K, DT>(in, diffusion, drho, list);
                 };
                 const bool gas = eos_.gas();
-                energyRateOf_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, const Real* w, Real* r) {
-                    computeEnergyRateOf<D, K, PG>(in, list, w, r);
-                };
+                if (scheme_.laminar)
+                    energyRateOf_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, const Real* w, Real* r) {
+                        computeEnergyRateOf<D, K, PG, ViscosityType::laminar>(in, list, w, r);
+                    };
+                else
+                    energyRateOf_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, const Real* w, Real* r) {
+                        computeEnergyRateOf<D, K, PG, ViscosityType::artificial>(in, list, w, r);
+                    };
                 if (scheme_.laminar && gas)
                     acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a, Real* e) {
                         computeAcceleration<D, K, PG, ViscosityType::laminar, true>(in, list, a, e);

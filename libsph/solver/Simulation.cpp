@@ -297,8 +297,7 @@ void Simulation<D>::setBodyVelocity(std::size_t k, Real t) {
     bodyAcceleration_[k] = motions_[k]->acceleration(t);
     const AngularMotion* turn = motions_[k]->rotation.get();
     if (!turn) {
-        for (std::size_t i = 0; i < set.size(); ++i)
-            set.vec<D>("velocity", i) = motions_[k]->translates() ? v : motions_[k]->velocityAt(set.vec<D>("position", i), t);
+        for (std::size_t i = 0; i < set.size(); ++i) set.vec<D>("velocity", i) = motions_[k]->velocityAt(set.vec<D>("position", i), t);
         particleAcceleration_[k].clear();
         return;
     }
@@ -808,13 +807,6 @@ Real Simulation<D>::stableTimeStep() const {
     if (a2 > 0) dt = std::min(dt, scheme_.forceCoefficient * std::sqrt(h_ / std::sqrt(a2)));
     if (scheme_.laminar) dt = std::min(dt, scheme_.viscousCoefficient * h_ * h_ / nu_);
     if (control_.maxDeltaT) dt = std::min(dt, *control_.maxDeltaT);
-    if (control_.fixedDeltaT) {
-        if (!fixedStepChecked_ && *control_.fixedDeltaT > dt)
-            std::printf("Warning: fixedDeltaT %g s exceeds the stable time step %g s at t = %g s\n", *control_.fixedDeltaT, dt,
-                        time_);
-        fixedStepChecked_ = true;
-        return *control_.fixedDeltaT;
-    }
     return dt;
 }
 
@@ -872,9 +864,13 @@ int Simulation<D>::run() {
     const long firstStep = step_;
     long nextWriteIndex = static_cast<long>(std::floor(time_ / interval * (1 + 1e-12) + 1e-9)) + 1;
     for (auto& f : functions_) f->execute(*this);
+    if (control_.fixedDeltaT && *control_.fixedDeltaT > stableTimeStep())
+        std::printf("Warning: fixedDeltaT %g s exceeds the stable time step %g s at t = %g s\n", *control_.fixedDeltaT,
+                    stableTimeStep(), time_);
     while (true) {
         const Real nextWrite = std::min(nextWriteIndex * interval, end);
-        Real dt = stableTimeStep();
+        const Real stable = stableTimeStep();  // also the largest speed, for the log
+        Real dt = control_.fixedDeltaT ? *control_.fixedDeltaT : stable;
         bool writeNow = false;
         if (time_ + dt >= nextWrite * (1 - 1e-12)) {
             dt = nextWrite - time_;

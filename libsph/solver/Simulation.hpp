@@ -149,7 +149,6 @@ private:
     ArtificialViscosity artificial_;
     Real time_ = 0;
     mutable Real maxSpeed_ = 0;
-    mutable bool fixedStepChecked_ = false;
 
 public:
     //- Wall-clock seconds spent in each phase of the step

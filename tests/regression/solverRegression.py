@@ -184,13 +184,20 @@ def hydrostatic3d():
     c.clean()
 
 
-def buoyancy():
+def block_in_tank(y0, end_time, write_interval, functions, reference=""):
+    """The still tank at dx = 0.05 m with a 0.4 m x 0.2 m block whose bottom is at y0."""
     c = Case(bindir, srcdir, "hydrostaticTank")
     c.edit("system/sphGenerateDict", "dx", "0.05")
-    c.edit("system/sphGenerateDict", "bodies", "[{name: block, shape: {type: box, min: [0.8, 0.3], max: [1.2, 0.5]}}]")
-    c.edit("system/controlDict", "endTime", "2")
-    c.edit("system/controlDict", "writeInterval", "1")
-    c.edit("system/controlDict", "functions", "[{type: forces, writeInterval: 0.25}]")
+    c.edit("system/sphGenerateDict", "bodies",
+           f"[{{name: block, shape: {{type: box, min: [0.8, {y0}], max: [1.2, {y0 + 0.2:g}]}}{reference}}}]")
+    c.edit("system/controlDict", "endTime", end_time)
+    c.edit("system/controlDict", "writeInterval", write_interval)
+    c.edit("system/controlDict", "functions", functions)
+    return c
+
+
+def buoyancy():
+    c = block_in_tank(0.3, "2", "1", "[{type: forces, writeInterval: 0.25}]")
     c.run("sphGenerate")
     c.run("sphSolve")
     rows = np.loadtxt(os.path.join(c.root, "postProcessing", "forces", "0", "forces.dat"))
@@ -206,12 +213,7 @@ def buoyancy():
 
 
 def moving_body():
-    c = Case(bindir, srcdir, "hydrostaticTank")
-    c.edit("system/sphGenerateDict", "dx", "0.05")
-    c.edit("system/sphGenerateDict", "bodies", "[{name: block, shape: {type: box, min: [0.8, 0.4], max: [1.2, 0.6]}}]")
-    c.edit("system/controlDict", "endTime", "0.2")
-    c.edit("system/controlDict", "writeInterval", "0.1")
-    c.edit("system/controlDict", "functions", "[{type: forces, sets: [block]}]")
+    c = block_in_tank(0.4, "0.2", "0.1", "[{type: forces, sets: [block]}]")
     c.write("constant/bodies",
         "bodies:\n  - {name: blok, motion: {type: constantVelocity, velocity: [0, -0.5]}}\n")
     c.run("sphGenerate")
@@ -237,14 +239,8 @@ def moving_body():
 
 def turning_body():
     """A block turning at 90 deg/s about its centre (1, 0.5) while it sinks at 0.1 m/s, 0.5 s."""
-    c = Case(bindir, srcdir, "hydrostaticTank")
-    c.edit("system/sphGenerateDict", "dx", "0.05")
-    c.edit("system/sphGenerateDict", "bodies",
-           "[{name: block, shape: {type: box, min: [0.8, 0.4], max: [1.2, 0.6]}, referencePoint: [1, 0.5]}]")
-    c.edit("system/controlDict", "endTime", "0.5")
-    c.edit("system/controlDict", "writeInterval", "0.5")
-    c.edit("system/controlDict", "functions",
-           "[{type: surfacePressure, body: block, points: [[1.2, 0.5]], writeInterval: 0.5}]")
+    c = block_in_tank(0.4, "0.5", "0.5", "[{type: surfacePressure, body: block, points: [[1.2, 0.5]], writeInterval: 0.5}]",
+                      reference=", referencePoint: [1, 0.5]")
     c.write("constant/bodies", "bodies:\n  - name: block\n    motion: {type: constantVelocity, velocity: [0, -0.1], "
                                "rotation: {type: constantRate, rate: 90}}\n")
     c.run("sphGenerate")
