@@ -10,3 +10,12 @@ sph_application(sphGenerate preProcessing/sphGenerate/sphGenerate.cpp)
 sph_application(sphDictionaryDoc utilities/sphDictionaryDoc/sphDictionaryDoc.cpp)
 sph_application(sphSolve solvers/sphSolve/sphSolve.cpp)
 sph_application(sphSlamLoads postProcessing/sphSlamLoads/sphSlamLoads.cpp)
+
+# Scripts, copied into the build's bin/ (the tests use them there) and installed beside the programs
+function(sph_script path)
+  get_filename_component(name ${path} NAME)
+  configure_file(${path} ${CMAKE_BINARY_DIR}/bin/${name} COPYONLY)
+  install(PROGRAMS ${path} DESTINATION bin)
+endfunction()
+
+sph_script(utilities/sphCloneCase/sphCloneCase)

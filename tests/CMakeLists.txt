@@ -53,7 +53,7 @@ if(SPH_TEST_SINGLE_PRECISION)
 endif()
 
 # sphSolve on coarse versions of the tutorials (tests/regression/solverRegression.py)
-foreach(case hydrostatic hydrostaticDynamicWalls damBreak damBreakConvergence restart interrupt blowUp poiseuille poiseuilleStress arkode predictorCorrector hydrostatic3D gasEnergy buoyancy movingBody symmetryPlane freeBody freeBody3D dampingZone wedgeEntry wedgeDrop shockTube lidDrivenCavity shearCavity)
+foreach(case hydrostatic hydrostaticDynamicWalls damBreak damBreakConvergence restart interrupt blowUp staleResults killDuringWrite poiseuille poiseuilleStress arkode predictorCorrector hydrostatic3D gasEnergy buoyancy movingBody symmetryPlane freeBody freeBody3D dampingZone wedgeEntry wedgeDrop shockTube lidDrivenCavity shearCavity)
   add_test(NAME solver_${case}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/solverRegression.py
                    ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${case})

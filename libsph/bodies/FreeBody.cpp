@@ -1,6 +1,7 @@
 #include "bodies/FreeBody.hpp"
 
 #include "core/Error.hpp"
+#include "core/RunId.hpp"
 #include "dictionary/Dictionary.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -340,10 +341,12 @@ void FreeBody<D>::storeState(ParticleSet& body) const {
 
 template <int D>
 void FreeBody<D>::openRecord(const std::string& file) {
-    std::filesystem::create_directories(std::filesystem::path(file).parent_path());
-    out_ = std::make_unique<std::ofstream>(file);
-    if (!*out_) fail("cannot write " + file);
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(file).parent_path(), ec);
+    if (ec) fail("cannot create " + std::filesystem::path(file).parent_path().string() + ": " + ec.message());
+    out_ = std::make_unique<TableFile>(file);
     out_->precision(12);
+    *out_ << "# run " << runId() << "\n";
     const char* axis[] = {"x", "y", "z"};
     if (D == 3)
         *out_ << "# Free body: centre of mass c, velocity v, acceleration a, fluid force F, orientation q (unit quaternion"

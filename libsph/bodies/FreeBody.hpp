@@ -34,6 +34,7 @@
 
 #include "bodies/BodyMotion.hpp"
 #include "integrators/ArkodeIntegrator.hpp"
+#include "io/TableFile.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <array>
@@ -117,7 +118,7 @@ private:
     AxialVector<D> fluidMoment_ = AxialVector<D>::Zero();
     Real relativeTolerance_ = 1e-8;
     std::unique_ptr<ArkodeIntegrator> ode_;
-    std::unique_ptr<std::ofstream> out_;
+    std::unique_ptr<TableFile> out_;
 };
 
 }  // namespace sph

@@ -1,6 +1,6 @@
 #pragma once
 // Description
-//     A point as "(x, y)" for messages.
+//     A point as "(x, y)" and a number as "1e-06" (six significant digits) for messages.
 
 #include "core/Types.hpp"
 
@@ -8,6 +8,12 @@
 #include <string>
 
 namespace sph {
+
+inline std::string formatNumber(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
 
 template <int D>
 std::string formatPoint(const Real* p) {

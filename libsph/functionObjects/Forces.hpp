@@ -27,7 +27,7 @@ public:
 private:
     std::vector<std::string> sets_;
     SampleSchedule schedule_;
-    std::ofstream out_;
+    TableFile out_;
 };
 
 }  // namespace sph

@@ -6,6 +6,7 @@
 #include "functionObjects/SurfacePressure.hpp"
 
 #include "core/Error.hpp"
+#include "core/RunId.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -21,13 +22,14 @@ bool SampleSchedule::due(Real t) {
     return true;
 }
 
-std::ofstream openFunctionObjectFile(const Case& c, const std::string& name, const std::string& startTimeName) {
+TableFile openFunctionObjectFile(const Case& c, const std::string& name, const std::string& startTimeName) {
     const auto folder = c.root() / "postProcessing" / name / startTimeName;
-    std::filesystem::create_directories(folder);
-    const auto file = folder / (name + ".dat");
-    std::ofstream out(file);
-    if (!out) fail("cannot write " + file.string());
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (ec) fail("cannot create " + folder.string() + ": " + ec.message());
+    TableFile out(folder / (name + ".dat"));
     out.precision(10);
+    out << "# run " << runId() << "\n";
     return out;
 }
 

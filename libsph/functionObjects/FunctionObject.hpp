@@ -10,6 +10,7 @@
 #include "bodies/RigidRotation.hpp"
 #include "boundaries/SolidLoads.hpp"
 #include "core/Types.hpp"
+#include "io/TableFile.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -81,7 +82,7 @@ private:
 };
 
 //- postProcessing/<name>/<startTime>/<name>.dat, opened for writing (the folders created)
-std::ofstream openFunctionObjectFile(const Case& c, const std::string& name, const std::string& startTimeName);
+TableFile openFunctionObjectFile(const Case& c, const std::string& name, const std::string& startTimeName);
 
 template <int D>
 class FunctionObject {

@@ -29,7 +29,7 @@ private:
     std::vector<int> components_;
     std::vector<Vec<D>> points_;
     SampleSchedule schedule_;
-    std::ofstream out_;
+    TableFile out_;
 };
 
 }  // namespace sph

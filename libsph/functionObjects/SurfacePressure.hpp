@@ -39,7 +39,7 @@ private:
     std::vector<Vec<D>> sensors_;  // at zero displacement
     Real wetThreshold_ = 0;
     SampleSchedule schedule_;
-    std::ofstream out_;
+    TableFile out_;
 };
 
 }  // namespace sph

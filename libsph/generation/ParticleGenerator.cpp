@@ -4,12 +4,34 @@
 #include "core/FormatPoint.hpp"
 #include "generation/HydrostaticPressure.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace sph {
 
 namespace {
 
+// Lattice points visited so far, reported in tenths of the estimate when asked
+struct Progress {
+    double total = 0, done = 0, next = 0;
+    bool show = false;
+    void visit() {
+        if (show && ++done >= next) {
+            std::printf("    %3.0f%% of %.3g lattice points\n", std::min<double>(100.0, 100.0 * done / total), total);
+            std::fflush(stdout);
+            next += 0.1 * total;
+        }
+    }
+};
+
+template <int D>
+double latticePoints(const BoundBox<D>& box, Real dx) {  // as many as Lattice::forEach visits
+    double n = 1;
+    for (int d = 0; d < D; ++d) n *= std::max<double>(0.0, std::ceil(double(box.max[d] - box.min[d]) / dx) + 3.0);
+    return n;
+}
 
 template <int D>
 BoundBox<D> grown(BoundBox<D> b, Real by) {
@@ -49,7 +71,7 @@ struct SetBuilder {
 };
 
 template <int D>
-SetBuilder<D> fillFluid(const GenerationSpec<D>& spec, std::vector<int>& regionOf) {
+SetBuilder<D> fillFluid(const GenerationSpec<D>& spec, std::vector<int>& regionOf, Progress& progress) {
     SetBuilder<D> fluid;
     for (std::size_t r = 0; r < spec.fluid.size(); ++r) {
         const FluidRegion<D>& region = spec.fluid[r];
@@ -57,6 +79,7 @@ SetBuilder<D> fillFluid(const GenerationSpec<D>& spec, std::vector<int>& regionO
         Lattice<D> lattice = spec.lattice;
         if (region.spacing) lattice.dx = *region.spacing;
         lattice.forEach(region.shape->bounds(), [&](const Vec<D>& p) {
+            progress.visit();
             if (!region.shape->inside(p) || !keptBySymmetry(spec, p)) return;
             for (std::size_t earlier = 0; earlier < r; ++earlier)
                 if (spec.fluid[earlier].shape->inside(p)) return;
@@ -80,11 +103,12 @@ SetBuilder<D> fillFluid(const GenerationSpec<D>& spec, std::vector<int>& regionO
 }
 
 template <int D>
-SetBuilder<D> buildWalls(const GenerationSpec<D>& spec) {
+SetBuilder<D> buildWalls(const GenerationSpec<D>& spec, Progress& progress) {
     SetBuilder<D> walls;
     const Tank<D>& tank = *spec.tank;
     const Real thickness = spec.layers * spec.dx();
     spec.lattice.forEach(grown(tank.shape->bounds(), thickness), [&](const Vec<D>& p) {
+        progress.visit();
         const Real d = tank.shape->signedDistance(p);
         if (d < 0 || d > thickness + 1e-9 * spec.dx() || aboveOpenTop(tank, p) || !keptBySymmetry(spec, p)) return;
         const auto bounds = tank.shape->bounds();
@@ -96,7 +120,7 @@ SetBuilder<D> buildWalls(const GenerationSpec<D>& spec) {
 }
 
 template <int D>
-SetBuilder<D> buildBody(const GenerationSpec<D>& spec, const BodyShape<D>& body) {
+SetBuilder<D> buildBody(const GenerationSpec<D>& spec, const BodyShape<D>& body, Progress& progress) {
     SetBuilder<D> particles;
     const Real thickness = spec.layers * spec.dx();
     auto add = [&](const Vec<D>& p) {
@@ -111,6 +135,7 @@ SetBuilder<D> buildBody(const GenerationSpec<D>& spec, const BodyShape<D>& body)
             for (const Vec<D>& p : body.shape->innerCurve((layer + 0.5) * spec.dx(), spec.dx())) add(p);
     } else {
         spec.lattice.forEach(body.shape->bounds(), [&](const Vec<D>& p) {
+            progress.visit();
             const Real d = body.shape->signedDistance(p);
             if (d < 0 && d >= -thickness - 1e-9 * spec.dx()) add(p);
         });
@@ -143,19 +168,45 @@ void checkBodiesApart(const GenerationSpec<D>& spec) {
 }  // namespace
 
 template <int D>
-std::vector<ParticleSet> generateParticles(const GenerationSpec<D>& spec) {
+GenerationEstimate estimateGeneration(const GenerationSpec<D>& spec) {
+    GenerationEstimate e;
+    for (const auto& region : spec.fluid) {
+        const double n = latticePoints(region.shape->bounds(), region.spacing ? *region.spacing : spec.dx());
+        e.latticePoints += n;
+        e.particles += n;
+    }
+    if (spec.tank) {
+        const auto box = spec.tank->shape->bounds();
+        const double outer = latticePoints(grown(box, spec.layers * spec.dx()), spec.dx());
+        e.latticePoints += outer;
+        e.particles += outer - latticePoints(grown(box, -2 * spec.dx()), spec.dx());  // the wall shell
+    }
+    for (const auto& body : spec.bodies) {
+        const double n = latticePoints(body.shape->bounds(), spec.dx());
+        e.latticePoints += n;
+        e.particles += n;
+    }
+    return e;
+}
+
+template <int D>
+std::vector<ParticleSet> generateParticles(const GenerationSpec<D>& spec, bool showProgress) {
     checkBodiesApart(spec);
     const Real mass = spec.eos.rho0 * std::pow(spec.dx(), D);
+    Progress progress;
+    progress.show = showProgress;
+    progress.total = estimateGeneration(spec).latticePoints;
+    progress.next = 0.1 * progress.total;
 
     std::vector<int> regionOf;
     std::vector<ParticleSet> sets;
-    sets.push_back(fillFluid(spec, regionOf).build("fluid", SetKind::fluid, mass));
+    sets.push_back(fillFluid(spec, regionOf, progress).build("fluid", SetKind::fluid, mass));
     if (spec.tank) {
-        ParticleSet walls = buildWalls(spec).build("walls", SetKind::wall, mass);
+        ParticleSet walls = buildWalls(spec, progress).build("walls", SetKind::wall, mass);
         if (walls.size() > 0) sets.push_back(std::move(walls));
     }
     for (const auto& body : spec.bodies) {
-        ParticleSet set = buildBody(spec, body).build(body.name, SetKind::body, mass);
+        ParticleSet set = buildBody(spec, body, progress).build(body.name, SetKind::body, mass);
         set.attributes()["referencePoint"] = std::vector<Real>(body.referencePoint.data(), body.referencePoint.data() + D);
         set.attributes()["displacement"] = std::vector<Real>(D, 0.0);  // moved since generation
         sets.push_back(std::move(set));
@@ -182,8 +233,11 @@ std::vector<ParticleSet> generateParticles(const GenerationSpec<D>& spec) {
     return sets;
 }
 
-template std::vector<ParticleSet> generateParticles<1>(const GenerationSpec<1>&);
-template std::vector<ParticleSet> generateParticles<2>(const GenerationSpec<2>&);
-template std::vector<ParticleSet> generateParticles<3>(const GenerationSpec<3>&);
+template std::vector<ParticleSet> generateParticles<1>(const GenerationSpec<1>&, bool);
+template std::vector<ParticleSet> generateParticles<2>(const GenerationSpec<2>&, bool);
+template std::vector<ParticleSet> generateParticles<3>(const GenerationSpec<3>&, bool);
+template GenerationEstimate estimateGeneration<1>(const GenerationSpec<1>&);
+template GenerationEstimate estimateGeneration<2>(const GenerationSpec<2>&);
+template GenerationEstimate estimateGeneration<3>(const GenerationSpec<3>&);
 
 }  // namespace sph

@@ -24,7 +24,20 @@
 
 namespace sph {
 
+//- showProgress: print the share of lattice points visited, in tenths
 template <int D>
-std::vector<ParticleSet> generateParticles(const GenerationSpec<D>& spec);
+std::vector<ParticleSet> generateParticles(const GenerationSpec<D>& spec, bool showProgress = false);
+
+//- What generating will take, known before anything is generated: the lattice points
+//  visited and an upper bound on the particles (every fluid region's and body's bounding
+//  box full, the tank's wall shell)
+struct GenerationEstimate {
+    double latticePoints = 0, particles = 0;
+    //- Peak memory of sphGenerate per particle [bytes], measured (etc/doc/performance.md)
+    static constexpr double bytesPerParticle(int dimension) { return dimension == 3 ? 400 : 300; }
+};
+
+template <int D>
+GenerationEstimate estimateGeneration(const GenerationSpec<D>& spec);
 
 }  // namespace sph

@@ -5,6 +5,8 @@
 #include "io/VtpFile.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -27,12 +29,39 @@ void writeTimeFolder(const Case& c, const std::string& timeName, double time, co
         fs::remove_all(staging, ec);
         if (!fs::exists(final) && fs::exists(previous)) fs::rename(previous, final, ec);
         fail("cannot write time folder " + final.string() + ": " + e.what());
+    } catch (const Error& e) {
+        std::error_code ec;
+        fs::remove_all(staging, ec);
+        fail("cannot write time folder " + final.string() + " (the time folders written before it are intact): " + e.what());
     } catch (...) {
         std::error_code ec;
         fs::remove_all(staging, ec);
         throw;
     }
     writeTimeSeries(c);
+}
+
+int recoverInterruptedWrites(const Case& c) {
+    int found = 0;
+    std::vector<fs::path> entries;
+    for (const auto& entry : fs::directory_iterator(c.root())) entries.push_back(entry.path());
+    for (const auto& path : entries) {
+        const std::string name = path.filename().string();
+        for (const std::string kind : {".writing.", ".previous."}) {
+            const auto at = name.rfind(kind);
+            if (name.empty() || name[0] != '.' || at == std::string::npos || at < 2) continue;
+            const std::string pid = name.substr(at + kind.size()), timeName = name.substr(1, at - 1);
+            if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+            if (::kill(static_cast<pid_t>(std::stol(pid)), 0) == 0 || errno != ESRCH) continue;  // its writer still runs
+            ++found;
+            std::error_code ec;
+            if (kind == ".previous." && !fs::exists(c.timePath(timeName))) fs::rename(path, c.timePath(timeName), ec);
+            else fs::remove_all(path, ec);
+            if (ec) fail("cannot tidy " + path.string() + " (left by an interrupted write): " + ec.message());
+        }
+    }
+    if (found) writeTimeSeries(c);
+    return found;
 }
 
 std::vector<ParticleSet> readTimeFolder(const Case& c, const std::string& timeName, double* time) {

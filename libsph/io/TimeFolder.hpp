@@ -14,6 +14,11 @@ namespace sph {
 
 void writeTimeFolder(const Case& c, const std::string& timeName, double time, const std::vector<ParticleSet>& sets);
 
+//- Tidies what a killed writer left: a staging folder (.<time>.writing.<pid>) of a process
+//  no longer running is removed; a replaced folder (.<time>.previous.<pid>) whose swap did
+//  not finish is put back under its name. Returns how many it found.
+int recoverInterruptedWrites(const Case& c);
+
 //- Every set in a time folder, sorted by name
 std::vector<ParticleSet> readTimeFolder(const Case& c, const std::string& timeName, double* time = nullptr);
 

@@ -1,10 +1,13 @@
 #include "io/VtpFile.hpp"
 
+#include "core/RunId.hpp"
+
 #include "core/Error.hpp"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
@@ -114,6 +117,10 @@ void writeVtp(const ParticleSet& set, double time, const fs::path& file) {
     std::istringstream lines(units.str());
     for (std::string line; std::getline(lines, line);) unitArray->InsertNextValue(line);
     fd->AddArray(unitArray);
+    auto run = make<vtkStringArray>();
+    run->SetName("runId");
+    run->InsertNextValue(runId());
+    fd->AddArray(run);
     for (const auto& [name, values] : set.attributes()) {
         auto a = doubleArray(name, 1, static_cast<vtkIdType>(values.size()));
         for (std::size_t i = 0; i < values.size(); ++i) a->SetValue(static_cast<vtkIdType>(i), values[i]);
@@ -129,7 +136,12 @@ void writeVtp(const ParticleSet& set, double time, const fs::path& file) {
     writer->EncodeAppendedDataOff();
     writer->SetCompressorTypeToNone();
     writer->SetHeaderTypeToUInt64();
-    if (writer->Write() != 1 || !errors.message.empty()) {
+    const int written = writer->Write();
+    if (written != 1 || writer->GetErrorCode() != vtkErrorCode::NoError || !errors.message.empty()) {
+        if (errors.message.empty())
+            errors.message = writer->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError
+                                 ? "the file could not be written whole (disk full or file size limit?)"
+                                 : vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode());
         std::error_code ec;
         fs::remove(temporary, ec);
         fail("cannot write " + file.string() + ": " + errors.message);

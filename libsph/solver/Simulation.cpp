@@ -3,6 +3,8 @@
 #include "bodies/BodyMotion.hpp"
 #include "core/Error.hpp"
 #include "core/FormatPoint.hpp"
+#include "core/Memory.hpp"
+#include "core/RunId.hpp"
 #include "core/WallClock.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "io/TimeFolder.hpp"
@@ -42,6 +44,8 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         properties.error("nu", std::string("the ") + (scheme_.stress ? "stress" : "laminar") +
                                    " viscosity of system/sphSchemes needs a kinematic viscosity nu > 0");
 
+    if (const int found = recoverInterruptedWrites(c))
+        std::printf("Tidied %d folder(s) left by an interrupted write\n", found);
     const auto times = c.times();
     if (times.empty()) fail(c.root().string() + ": no time folder to start from: run sphGenerate first");
     TimeFolder start = times.back();
@@ -160,6 +164,16 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
                                                             : 4.0 / 3.0 * M_PI * support * support * support;
     neighbours_.capacity =
         static_cast<std::size_t>(std::ceil(control_.densityRatio * supportVolume / std::pow(dx_, D))) + 8;
+    {  // refuse a run the machine cannot hold, before the neighbour lists are allocated
+        std::size_t stateBytes = 0;
+        for (const auto& s : sets_) stateBytes += s.bytes();
+        const double need = double(fluid.size()) * neighbours_.capacity * 2 * (sizeof(std::int32_t) + D * sizeof(Real)) +
+                            4.0 * stateBytes;  // the state, its sort buffers, images and integrator copies
+        if (need > availableMemoryBytes())
+            fail(c.timePath(start.name).string() + ": " + std::to_string(fluid.size()) +
+                 " fluid particles need about " + formatBytes(need) + " of memory to run; the machine has " +
+                 formatBytes(availableMemoryBytes()) + " available: coarsen dx in system/sphGenerateDict and run sphGenerate again");
+    }
 
     if (control_.nThreads > 0) omp_set_num_threads(control_.nThreads);
     sortFluid();
@@ -375,6 +389,7 @@ void Simulation<D>::printHeader(const std::string& startName) const {
     for (std::size_t s = 0; s < sets_.size(); ++s)
         std::printf("%s%s %zu", s ? ", " : "", sets_[s].name().c_str(), sets_[s].size());
     std::printf("), %d threads, %s precision\n", omp_get_max_threads(), sizeof(Real) == sizeof(double) ? "double" : "single");
+    std::printf("Run id: %s\n", runId().c_str());
     std::printf("Scheme: %s kernel, h = %g m (%g dx), c0 = %g m/s, %s viscosity %g, "
                 "density diffusion %s delta %g\n",
                 scheme_.kernel.c_str(), h_, scheme_.hdx, eos_.c0,
@@ -857,6 +872,8 @@ int runOrCheck(const Case& c, bool dryRun) {
 
 int runSolver(const Case& c, bool dryRun) {
     // the dimension is that of the particle files of the start time
+    if (const int found = recoverInterruptedWrites(c))
+        std::printf("Tidied %d folder(s) left by an interrupted write\n", found);
     const auto times = c.times();
     if (times.empty()) fail(c.root().string() + ": no time folder to start from: run sphGenerate first");
     const auto sets = readTimeFolder(c, times.front().name);

@@ -9,7 +9,7 @@ work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 failures=0
 check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; failures=$((failures + 1)); fi; }
 
-cp -r "$src/tutorials/damBreak" "$work/case"
+sphCloneCase "$src/tutorials/damBreak" "$work/case" > /dev/null || exit 1
 cd "$work/case" && ./Allclean
 sed -i 's/^dx: .*/dx: 0.05/' system/sphGenerateDict
 
@@ -36,6 +36,10 @@ sed -i 's/max: \[1, 2\]/max: [5, 2]/' system/sphGenerateDict
 failing "fluid outside the tank" "'fluid[0]': fluid region 'column' reaches outside the tank"
 sed -i 's/^dx: .*/dx: 0/' system/sphGenerateDict
 failing "dx out of range" "'dx': value 0 is out of range: expected a value in (0, inf) m"
+sed -i 's/^dx: .*/dx: 1e-6/' system/sphGenerateDict
+start=$(date +%s)
+failing "a dx too fine for the machine's memory (refused at once)" "system/sphGenerateDict: 'dx' = 1e-06 m would make up to"
+check "the refusal came within 5 s" "[ \$(( \$(date +%s) - start )) -lt 5 ]"
 mv constant/fluidProperties props
 failing "missing file" "constant/fluidProperties"
 mv props constant/fluidProperties
@@ -67,14 +71,38 @@ sphSolve > out 2> err; rc=$?
 check "sphSolve: unknown scheme key names file, line and the closest key" "[ $rc -ne 0 ] && grep -q \"system/sphSchemes:$line: 'kernal': unknown key; did you mean 'kernel'?\" err"
 check "sphSolve: nothing written on failure" "[ \"\$(sum)\" = \"$before\" ] && [ ! -d 0.02 ]"
 cp schemes system/sphSchemes
+SPH_MEMORY_LIMIT=1e6 sphSolve > out 2> err; rc=$?
+check "sphSolve: a run past the memory available is refused before it allocates" "[ $rc -ne 0 ] && grep -q 'fluid particles need about .* of memory to run' err"
+check "sphSolve: nothing written on that failure" "[ \"\$(sum)\" = \"$before\" ] && [ ! -d 0.02 ]"
+# a write that fails (a file size limit standing in for a full disk; a read-only case):
+# a message, exit non-zero, the time folders written before intact, no staging folder left
+sed -i 's/^endTime: .*/endTime: 0.05/' system/controlDict
+(trap '' XFSZ; exec prlimit --fsize=20000 sphSolve) > out 2> err; rc=$?
+check "sphSolve: a time folder that cannot be written whole stops the run with a message" "[ $rc -ne 0 ] && grep -q 'cannot write time folder .*0.02' err"
+check "sphSolve: the earlier time folders intact, nothing half-written left" "[ \"\$(sum)\" = \"$before\" ] && [ ! -d 0.02 ] && [ -z \"\$(ls -A | grep '^\\.')\" ]"
+if [ "$(id -u)" -eq 0 ] && command -v setpriv > /dev/null; then
+    chmod a-w . && setpriv --reuid=nobody --regid=nogroup --clear-groups sphSolve > out 2> err; rc=$?
+    chmod u+w .
+    check "sphSolve in a read-only case: a message, exit non-zero, 0/ intact" "[ $rc -ne 0 ] && grep -q 'cannot' err && [ \"\$(sum)\" = \"$before\" ]"
+fi
 sed -i 's/^endTime: .*/endTime: -1/' system/controlDict
 sphSolve > out 2> err; rc=$?
 check "sphSolve: endTime out of range" "[ $rc -ne 0 ] && grep -q \"'endTime': value -1 is out of range\" err"
 sphSolve -help > out; rc=$?
 check "sphSolve -help exits 0" "[ $rc -eq 0 ] && grep -q 'Ctrl-C writes the current state' out"
 
+# sphCloneCase copies the inputs only: no time folders, postProcessing/, series or logs
+mkdir -p "$work/ran/system" "$work/ran/constant" "$work/ran/0" "$work/ran/0.5" "$work/ran/postProcessing/forces/0" "$work/ran/reference"
+touch "$work/ran/system/controlDict" "$work/ran/constant/fluidProperties" "$work/ran/0.5/fluid.vtp" "$work/ran/fluid.pvd" \
+      "$work/ran/log.sphSolve" "$work/ran/reference/data.csv" "$work/ran/postProcessing/forces/0/forces.dat"
+sphCloneCase "$work/ran" "$work/clone" > /dev/null; rc=$?
+check "sphCloneCase copies system/, constant/ and other inputs" "[ $rc -eq 0 ] && [ -f $work/clone/system/controlDict ] && [ -f $work/clone/constant/fluidProperties ] && [ -f $work/clone/reference/data.csv ]"
+check "sphCloneCase leaves out time folders, postProcessing/, series and logs" "[ ! -e $work/clone/0 ] && [ ! -e $work/clone/0.5 ] && [ ! -e $work/clone/postProcessing ] && [ ! -e $work/clone/fluid.pvd ] && [ ! -e $work/clone/log.sphSolve ]"
+sphCloneCase "$work/ran" "$work/clone" > out 2> err; rc=$?
+check "sphCloneCase refuses an existing destination" "[ $rc -ne 0 ] && grep -q 'exists' err"
+
 # sphSlamLoads' errors: no dictionary, an unknown body, no recorded forces
-cp -r "$src/tutorials/wedgeEntry" "$work/wedge"
+sphCloneCase "$src/tutorials/wedgeEntry" "$work/wedge" > /dev/null || exit 1
 cd "$work/wedge"
 sed -i 's/^dx: .*/dx: 0.02/' system/sphGenerateDict
 sphGenerate > /dev/null

@@ -14,7 +14,7 @@ if ! command -v pvbatch > /dev/null || ! command -v xvfb-run > /dev/null ||
 fi
 export SPH_ETC="$src/etc" PATH="$bin:$PATH"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-cp -r "$src/tutorials/wedgeEntry" "$work/case" && cd "$work/case" || exit 1
+sphCloneCase "$src/tutorials/wedgeEntry" "$work/case" > /dev/null && cd "$work/case" || exit 1
 sed -i 's/^dx: .*/dx: 0.02/' system/sphGenerateDict
 sed -i 's/^endTime: .*/endTime: 0.004/; s/^writeInterval: .*/writeInterval: 0.002/' system/controlDict
 sphGenerate > log.sphGenerate 2>&1 && sphSolve > log.sphSolve 2>&1 || { echo "FAIL - the coarse run"; exit 1; }

@@ -39,7 +39,8 @@ def read(path):
 work = tempfile.mkdtemp()
 try:
     case = os.path.join(work, "damBreak")
-    shutil.copytree(os.path.join(srcdir, "tutorials", "damBreak"), case)
+    subprocess.run([os.path.join(bindir, "sphCloneCase"), os.path.join(srcdir, "tutorials", "damBreak"), case], check=True,
+                   stdout=subprocess.DEVNULL)
     generate_dict = os.path.join(case, "system", "sphGenerateDict")
     text = open(generate_dict).read().replace("dx: 0.01", "dx: 0.05")
     text += "bodies:\n  - name: block\n    shape: {type: box, min: [2, 2.5], max: [2.5, 3]}\n"

@@ -12,12 +12,22 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 
+class StaleResult(AssertionError):
+    """A file the test reads was not written by a run of this test."""
+
+
 class Case:
+    """A copy of a tutorial's inputs only (sphCloneCase: no time folders, postProcessing/ or
+    .pvd series from an earlier run of it), and the run ids of the applications run on it:
+    read() and dat() refuse a file that no run of this Case wrote."""
+
     def __init__(self, bindir, srcdir, tutorial):
         self.bin = bindir
         os.environ["SPH_ETC"] = os.path.join(srcdir, "etc")
         self.root = os.path.join(tempfile.mkdtemp(), tutorial)
-        shutil.copytree(os.path.join(srcdir, "tutorials", tutorial), self.root)
+        subprocess.run([os.path.join(bindir, "sphCloneCase"), os.path.join(srcdir, "tutorials", tutorial), self.root],
+                       check=True, capture_output=True, text=True)
+        self.run_ids = set()
 
     def edit(self, dictionary, key, value):
         """Set a top-level key of a dictionary (added when absent), replacing its whole value
@@ -36,8 +46,29 @@ class Case:
         open(os.path.join(self.root, dictionary), "w").write(text)
 
     def run(self, app, check=True, **kw):
-        return subprocess.run([os.path.join(self.bin, app), "-case", self.root], check=check,
-                              capture_output=True, text=True, **kw)
+        result = subprocess.run([os.path.join(self.bin, app), "-case", self.root], check=check,
+                                capture_output=True, text=True, **kw)
+        self.run_ids.update(run_ids(result.stdout))
+        return result
+
+    def own(self, what, run_id):
+        """Raise StaleResult unless run_id is that of an application this Case ran."""
+        if run_id not in self.run_ids:
+            raise StaleResult(f"{what} was written by run {run_id!r}, not by this test's runs {sorted(self.run_ids)}")
+
+    def dat(self, relative):
+        """A function object's table (postProcessing/...), checked to be this test's own."""
+        path = os.path.join(self.root, relative)
+        first = open(path).readline().split()
+        self.own(relative, first[2] if first[:2] == ["#", "run"] else None)
+        return np.loadtxt(path)
+
+    def lines(self, relative):
+        """A function object's table as lines, checked to be this test's own."""
+        text = open(os.path.join(self.root, relative)).read().splitlines()
+        first = text[0].split() if text else []
+        self.own(relative, first[2] if first[:2] == ["#", "run"] else None)
+        return text
 
     def times(self, set_name="fluid"):
         root = ET.parse(os.path.join(self.root, set_name + ".pvd")).getroot()
@@ -53,12 +84,19 @@ class Case:
         for i in range(pd.GetNumberOfArrays()):
             data[pd.GetArrayName(i)] = vtk_to_numpy(pd.GetArray(i)).copy()
         fd = out.GetFieldData()
+        run = fd.GetAbstractArray("runId")
+        self.own(relative, run.GetValue(0) if run is not None else None)
         data["dx"] = fd.GetArray("particleSpacing").GetValue(0)
         data["time"] = fd.GetArray("TimeValue").GetValue(0)
         return data
 
     def clean(self):
         shutil.rmtree(os.path.dirname(self.root))
+
+
+def run_ids(output):
+    """The run ids an application printed ("Run id: ...")"""
+    return set(re.findall(r"^Run id: ([0-9a-f]+)$", output, re.M))
 
 
 def surge_front(case, shift=0.25):

@@ -14,6 +14,11 @@
   restart      a run restarted from a written time reproduces the next written state exactly
   interrupt    SIGINT writes the current state, exits 130, and the run continues from it
   blowUp       a violated limit stops the run with a message, exit 1, earlier states kept
+  staleResults a test reads only what its own runs wrote: a copied case's time folders and
+               tables (another run's id) are refused
+  killDuringWrite  kill -9 at random moments while sphSolve writes a time folder every few
+               steps: the latest time reads, the run continues, and ends bit for bit in the
+               uninterrupted run's state
   hydrostatic3D  a still tank in 3D (dx = 0.05 m, 1 s): the same code in three dimensions,
                probe pressures within 1% of rho0 g (H - z)
   buoyancy     a block held in the still tank (dx = 0.05 m, 2 s): the forces function object
@@ -112,7 +117,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from caseTools import Case, report, shepard, sphinxsys_front, surge_front  # noqa: E402
+from caseTools import Case, StaleResult, report, run_ids, shepard, sphinxsys_front, surge_front  # noqa: E402
 
 bindir, srcdir, which = sys.argv[1:4]
 failures = []
@@ -142,7 +147,7 @@ def still_tank(schemes, control=()):
            "[{type: probes, name: bottom, fields: [pressure], points: [[1, 0.1], [1, 0.3], [1, 0.5]], writeInterval: 0.5}]")
     c.run("sphGenerate")
     c.run("sphSolve")
-    return c, np.loadtxt(os.path.join(c.root, "postProcessing", "bottom", "0", "bottom.dat"))
+    return c, c.dat(os.path.join("postProcessing", "bottom", "0", "bottom.dat"))
 
 
 def hydrostatic(walls="adami"):
@@ -229,6 +234,7 @@ def interrupt():
     time.sleep(1.5)
     p.send_signal(signal.SIGINT)
     out, _ = p.communicate(timeout=120)
+    c.run_ids.update(run_ids(out))
     report(failures, f"SIGINT: exit status 130 (got {p.returncode})", p.returncode == 130)
     times = [t for t, _ in c.times()]
     report(failures, f"SIGINT: the current state is written (times {times})", len(times) == 2 and 0 < times[1] < 0.5)
@@ -267,7 +273,7 @@ def hydrostatic3d():
     c.write("constant/fluidProperties", "rho0: 1000\nc0: 24.3\ngravity: [0, 0, -9.81]\n")
     c.run("sphGenerate")
     c.run("sphSolve")
-    rows = np.loadtxt(os.path.join(c.root, "postProcessing", "probes", "0", "probes.dat"))
+    rows = c.dat(os.path.join("postProcessing", "pressureProbes", "0", "pressureProbes.dat"))
     err = np.abs(rows[-1, 1:] / (1000 * 9.81 * (0.6 - np.array([0.1, 0.3]))) - 1).max()
     report(failures, f"3D probe pressure within 1% of rho0 g (H - z) after 1 s ({100 * err:.2f}%)", err < 0.01)
     x = c.read(c.times()[-1][1])["x"]
@@ -292,7 +298,7 @@ def buoyancy():
     c = block_in_tank(0.3, "2", "1", "[{type: forces, writeInterval: 0.25}]")
     c.run("sphGenerate")
     c.run("sphSolve")
-    rows = np.loadtxt(os.path.join(c.root, "postProcessing", "forces", "0", "forces.dat"))
+    rows = c.dat(os.path.join("postProcessing", "forces", "0", "forces.dat"))
     # columns: time, block Fp (2) Fv (2) M, walls Fp (2) Fv (2) M
     archimedes, column = 1000 * 9.81 * 0.4 * 0.2, 1000 * 9.81 * 2 * 0.9
     err_block = np.abs(rows[:, 2] / archimedes - 1).max()
@@ -319,7 +325,7 @@ def moving_body():
     moved = np.sort(end["x"][:, 1]) - np.sort(start["x"][:, 1])
     report(failures, f"the block moved rigidly by v t = -0.1 m ({moved.min():.6f}, {moved.max():.6f})",
            np.abs(moved + 0.1).max() < 1e-9 and np.abs(np.sort(end["x"][:, 0]) - np.sort(start["x"][:, 0])).max() < 1e-12)
-    rows = np.loadtxt(os.path.join(c.root, "postProcessing", "forces", "0", "forces.dat"))
+    rows = c.dat(os.path.join("postProcessing", "forces", "0", "forces.dat"))
     static = 1000 * 9.81 * 0.4 * 0.2
     late = rows[rows[:, 0] > 0.1, 2].mean()
     # held fixed the block feels 783-791 N/m at this resolution (see buoyancy)
@@ -357,7 +363,7 @@ def turning_body():
     v_expected = np.c_[-np.pi / 2 * rr[:, 1], np.pi / 2 * rr[:, 0]] + [0, -0.1]
     verr = np.abs(v - v_expected).max()
     report(failures, f"particle velocities V + omega z x r ({verr:.1e} m/s)", verr < 1e-9)
-    rows = open(os.path.join(c.root, "postProcessing", "surfacePressure", "0", "surfacePressure.dat")).read().splitlines()
+    rows = c.lines(os.path.join("postProcessing", "surfacePressure", "0", "surfacePressure.dat"))
     last = [float(w) for w in rows[-1].split()]
     report(failures, f"the sensor file records the turn ({last[3]:.6f} rad)", abs(last[3] - a) < 1e-9)
     c.clean()
@@ -480,7 +486,7 @@ def poiseuille(viscosity="laminar"):
     # the walls' drag (the forces function object) against the series solution's wall shear
     # rho nu du/dy(0, t) = rho F L (1/2 - sum_{n odd} 4 / (pi n)^2 exp(-(n pi)^2 nu t / L^2)),
     # on both walls over the period 4e-4 m
-    data = open(os.path.join(c.root, "postProcessing", "forces", "0", "forces.dat")).read().splitlines()
+    data = c.lines(os.path.join("postProcessing", "forces", "0", "forces.dat"))
     names = [l for l in data if l.startswith("# Time")][-1][2:].split()
     last = [float(v) for v in [l for l in data if l and not l.startswith("#")][-1].split()]
     drag = last[names.index("walls:Fp_x")] + last[names.index("walls:Fv_x")]
@@ -512,7 +518,7 @@ def free_body():
             "momentOfInertia: 0.667, freeMotion: [x, y, rotation], velocity: [0, 0]}\n")
     c.run("sphGenerate")
     c.run("sphSolve")
-    record = np.loadtxt(os.path.join(c.root, "postProcessing", "bodies", "0", "block.dat"))
+    record = c.dat(os.path.join("postProcessing", "bodies", "0", "block.dat"))
     t, y, vy = record[:, 0], record[:, 2], record[:, 4]
     g = 9.81
     fall = np.abs(y - (1.5 - 0.5 * g * t ** 2)).max()
@@ -538,7 +544,8 @@ def free_body():
     c.edit("system/controlDict", "endTime", "4")
     c.edit("system/controlDict", "writeInterval", "1")
     c.run("sphSolve")
-    records = [np.loadtxt(f) for f in sorted(glob.glob(os.path.join(c.root, "postProcessing", "bodies", "*", "block.dat")))]
+    records = [c.dat(os.path.relpath(f, c.root))
+               for f in sorted(glob.glob(os.path.join(c.root, "postProcessing", "bodies", "*", "block.dat")))]
     late = np.concatenate(records)
     late = late[late[:, 0] > 3]
     bottom = late[:, 2].mean() - 0.1
@@ -554,7 +561,7 @@ def free_body():
             f"momentOfInertia: {inertia}, freeMotion: [rotation], velocity: [0, 0], angularVelocity: 30}}\n")
     c.run("sphGenerate")
     c.run("sphSolve")
-    record = np.loadtxt(os.path.join(c.root, "postProcessing", "bodies", "0", "block.dat"))
+    record = c.dat(os.path.join("postProcessing", "bodies", "0", "block.dat"))
     pendulum(record[:, 9], record[:, 10], record[:, 12], 1000 * 9.81 * 0.08 * 0.05, "2D", -0.25)
     c.clean()
 
@@ -625,7 +632,7 @@ def free_body_3d():
     c.run("sphSolve")
     w = np.radians(w_deg)
     g = 9.81
-    record = np.loadtxt(os.path.join(c.root, "postProcessing", "bodies", "0", "cube.dat"))
+    record = c.dat(os.path.join("postProcessing", "bodies", "0", "cube.dat"))
     t = record[:, 0]
     fall = max(np.abs(record[:, 3] - (1 - 0.5 * g * t ** 2)).max(), np.abs(record[:, 1:3] - 0.3).max())
     turn = max(np.abs(quaternion_matrix(row[13:17]) - axis_angle(w, ti)).max() for ti, row in zip(t, record))
@@ -667,7 +674,7 @@ def submerged_pendulum():
                 "angularVelocity: [30, 0, 0]}\n")
         c.run("sphGenerate")
         c.run("sphSolve")
-        record = np.loadtxt(os.path.join(c.root, "postProcessing", "bodies", "0", "cube.dat"))
+        record = c.dat(os.path.join("postProcessing", "bodies", "0", "cube.dat"))
         q, omega, M = record[:, 13:17], record[:, 17:20], record[:, 23:26]
         theta = 2 * np.arctan2(q[:, 1], q[:, 0])
         if not half:
@@ -693,7 +700,7 @@ def wedge_drop():
     report(failures, f"velocity to 15 ms within 5% of the measurement (largest {np.abs(early[:, 3]).max():.1f}%)",
            np.abs(early[:, 3]).max() < 5)
     report(failures, f"and to 40 ms within 12% (largest {np.abs(late[:, 3]).max():.1f}%)", np.abs(late[:, 3]).max() < 12)
-    record = np.loadtxt(os.path.join(c.root, "postProcessing", "bodies", "0", "wedge.dat"))
+    record = c.dat(os.path.join("postProcessing", "bodies", "0", "wedge.dat"))
     t, vy, fy = record[:, 0], record[:, 4], record[:, 8]
     report(failures, "the wedge moved vertically only", np.abs(record[:, 1]).max() == 0 and np.abs(record[:, 3]).max() == 0)
     # before the flow reaches the chine the entry is self-similar: the added mass the fall implies,
@@ -839,7 +846,7 @@ def damping_zone():
         return c
 
     def pulses(c):
-        d = np.loadtxt(os.path.join(c.root, "postProcessing", "probes", "0", "probes.dat"))
+        d = c.dat(os.path.join("postProcessing", "pressureProbes", "0", "pressureProbes.dat"))
         t, p = d[:, 0], d[:, 1]
         # direct pulse at 0.25 m / c0 + 1 ms = 6 ms; the bottom's echo at 0.75 m / c0 + 1 ms = 16 ms
         return np.abs(p[(t > 0.004) & (t < 0.0085)]).max(), np.abs(p[(t > 0.0145) & (t < 0.0185)]).max()
@@ -887,7 +894,79 @@ def shear_cavity():
     c.clean()
 
 
+def stale_results():
+    """A test cannot read results its own runs did not write: a case folder copied with
+    another run's time folders and tables is refused by Case.read and Case.dat."""
+    c = Case(bindir, srcdir, "hydrostaticTank")
+    c.edit("system/sphGenerateDict", "dx", "0.1")
+    c.edit("system/controlDict", "endTime", "0.02")
+    c.edit("system/controlDict", "writeInterval", "0.01")
+    c.run("sphGenerate")
+    c.run("sphSolve")
+    c.read("0.02/fluid.vtp")  # its own: read
+    own = c.dat(os.path.join("postProcessing", "pressureProbes", "0", "pressureProbes.dat"))
+    report(failures, f"a run's own state and table are read ({own.shape[0]} rows)", own.shape[0] > 0)
+    other = Case(bindir, srcdir, "hydrostaticTank")
+    shutil.rmtree(other.root)
+    shutil.copytree(c.root, other.root)  # as a copy of a tutorial that holds an earlier run
+    for what, read in (("time folder", lambda: other.read("0.02/fluid.vtp")),
+                       ("function object table", lambda: other.dat(os.path.join("postProcessing", "pressureProbes", "0", "pressureProbes.dat")))):
+        try:
+            read()
+            refused = False
+        except StaleResult:
+            refused = True
+        report(failures, f"another run's {what} is refused", refused)
+    c.clean()
+    other.clean()
+
+
+def kill_during_write():
+    """kill -9 of sphSolve at random moments (it writes a time folder every few steps): the
+    case stays readable, startFrom latestTime continues, and the continued run ends in the
+    uninterrupted run's state bit for bit."""
+    def case():
+        c = Case(bindir, srcdir, "damBreak")
+        c.edit("system/sphGenerateDict", "dx", "0.02")
+        c.edit("system/controlDict", "endTime", "0.3")
+        c.edit("system/controlDict", "writeInterval", "0.002")
+        c.run("sphGenerate")
+        return c
+    reference = case()
+    reference.run("sphSolve")
+    whole = reference.read("0.3/fluid.vtp")
+    c = case()
+    draw = np.random.default_rng()
+    kills = 0
+    for attempt in range(40):
+        p = subprocess.Popen([os.path.join(bindir, "sphSolve"), "-case", c.root], stdout=subprocess.PIPE, text=True)
+        time.sleep(draw.uniform(0.05, 0.3))
+        if p.poll() is None:
+            p.kill()
+            kills += 1
+        out, _ = p.communicate(timeout=120)
+        c.run_ids.update(run_ids(out))
+        if p.returncode == 0:
+            break
+        times = c.times()
+        readable = all(c.read(f)["x"].shape[0] == whole["x"].shape[0] for _, f in times[-1:])
+        if not readable:
+            break
+        if kills >= 6:
+            break
+    report(failures, f"killed {kills} times at random moments; the latest time folder reads each time", kills >= 3 and readable)
+    r = c.run("sphSolve", check=False)
+    report(failures, "the run then continues from its latest time to the end", r.returncode == 0)
+    leftovers = [e for e in os.listdir(c.root) if e.startswith(".")]
+    report(failures, f"no half-written folder is left behind ({leftovers})", not leftovers)
+    again = c.read("0.3/fluid.vtp")
+    same = all(np.array_equal(whole[k], again[k]) for k in ("x", "velocity", "density", "pressure", "acceleration"))
+    report(failures, "the continued run ends in the uninterrupted run's state bit for bit", same)
+    reference.clean()
+    c.clean()
+
+
 {"freeBody3D": free_body_3d, "predictorCorrector": predictor_corrector, "dampingZone": damping_zone, "freeBody": free_body, "wedgeDrop": wedge_drop, "shearCavity": shear_cavity, "lidDrivenCavity": lid_driven_cavity, "shockTube": shock_tube, "wedgeEntry": wedge_entry, "symmetryPlane": symmetry_plane, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "poiseuilleStress": lambda: poiseuille("stress"), "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "damBreakConvergence": dam_break_convergence, "restart": restart, "interrupt": interrupt,
- "blowUp": blow_up}[which]()
+ "blowUp": blow_up, "staleResults": stale_results, "killDuringWrite": kill_during_write}[which]()
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)

@@ -5,6 +5,10 @@
 //     Everything is checked and generated before anything is written.
 
 #include "case/Application.hpp"
+#include "core/Error.hpp"
+#include "core/FormatPoint.hpp"
+#include "core/Memory.hpp"
+#include "core/RunId.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "generation/ParticleGenerator.hpp"
 #include "io/TimeFolder.hpp"
@@ -17,7 +21,24 @@ namespace {
 template <int D>
 void generate(const sph::Case& c) {
     const auto spec = sph::GenerationSpec<D>::read(c);
-    const auto sets = sph::generateParticles<D>(spec);
+    // what it will take, before anything is generated: refuse what the machine cannot hold
+    const auto estimate = sph::estimateGeneration<D>(spec);
+    const double need = estimate.particles * sph::GenerationEstimate::bytesPerParticle(D);
+    const double have = sph::availableMemoryBytes();
+    const bool large = estimate.particles > 2e6 || estimate.latticePoints > 2e7;
+    if (need > have)
+        sph::fail(c.system("sphGenerateDict").string() + ": 'dx' = " + sph::formatNumber(spec.dx()) +
+                  " m would make up to " + sph::formatNumber(estimate.particles) + " particles and need about " +
+                  sph::formatBytes(need) + " of memory; the machine has " + sph::formatBytes(have) +
+                  " available. Raise dx (each doubling divides the count by " + std::to_string(1 << D) +
+                  ") or make the regions smaller");
+    if (large) {
+        std::printf("Estimated: up to %.3g particles, %.3g lattice points to visit, about %s of memory (%s available)\n",
+                    estimate.particles, estimate.latticePoints, sph::formatBytes(need).c_str(),
+                    sph::formatBytes(have).c_str());
+        std::fflush(stdout);
+    }
+    const auto sets = sph::generateParticles<D>(spec, large);
 
     std::printf("Generating %dD particles: dx = %g m, h = %g m (hdx %g), kernel %s, support %g m, lattice %s\n", D,
                 spec.dx(), spec.h, spec.h / spec.dx(), spec.kernel.c_str(), spec.support,
@@ -39,6 +60,7 @@ void generate(const sph::Case& c) {
 
     const auto times = c.times();
     sph::writeTimeFolder(c, "0", 0.0, sets);
+    std::printf("Run id: %s\n", sph::runId().c_str());
     std::printf("Wrote %s and the .pvd series\n", std::filesystem::absolute(c.timePath("0")).lexically_normal().string().c_str());
     for (const auto& t : times)
         if (t.value > 0) {

@@ -1,0 +1,39 @@
+#pragma once
+// Description
+//     A text table a run appends rows to (function objects, free-body records): written as
+//     a stream, and flush() fails with a message naming the file when a row could not be
+//     written (a full disk, a file size limit) instead of leaving a silent error state.
+
+#include "core/Error.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace sph {
+
+class TableFile {
+public:
+    TableFile() = default;
+    explicit TableFile(const std::filesystem::path& path) : stream_(path), path_(path) {
+        if (!stream_) fail("cannot write " + path_.string());
+    }
+    template <class T>
+    TableFile& operator<<(const T& value) {
+        stream_ << value;
+        return *this;
+    }
+    void precision(int digits) { stream_.precision(digits); }
+    //- Write out what is buffered; fail, naming the file, if it did not all go
+    void flush() {
+        stream_.flush();
+        if (!stream_) fail("cannot write " + path_.string() + " (disk full or file size limit?)");
+    }
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    std::ofstream stream_;
+    std::filesystem::path path_;
+};
+
+}  // namespace sph
