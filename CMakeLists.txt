@@ -22,7 +22,7 @@ option(SPH_BUILD_TESTS "Build the unit tests" ON)
 # The particle state's floating-point type (sph::Real, libsph/core/Types.hpp). double is the
 # default and the only one the tests are written for; single builds the library, the
 # applications and the benchmark with Real = float (time and the ODE states stay double) to
-# measure what single precision gains and costs (README, "Precision").
+# measure what single precision gains and costs (etc/doc/performance.md, "Precision").
 set(SPH_PRECISION double CACHE STRING "Floating-point type of the particle state: double or single")
 set_property(CACHE SPH_PRECISION PROPERTY STRINGS double single)
 if(NOT SPH_PRECISION MATCHES "^(double|single)$")
@@ -37,6 +37,14 @@ if(SPH_PRECISION STREQUAL single)
   # is computed in double and converted back
   add_compile_definitions(SPH_SINGLE_PRECISION)
   add_compile_options(-fsingle-precision-constant)
+endif()
+
+# AddressSanitizer and UndefinedBehaviorSanitizer on libsph, the applications and the unit
+# tests (a debugging build, 2-3x slower); any finding stops the program with exit 1
+option(SPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(SPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Every dependency comes from a Debian package; a missing one stops configuration and

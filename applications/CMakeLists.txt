@@ -19,3 +19,4 @@ function(sph_script path)
 endfunction()
 
 sph_script(utilities/sphCloneCase/sphCloneCase)
+sph_script(utilities/sphView/sphView)

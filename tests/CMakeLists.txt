@@ -9,6 +9,18 @@ gtest_discover_tests(unitTests PROPERTIES ENVIRONMENT "SPH_ETC=${PROJECT_SOURCE_
 add_test(NAME sphGenerateCommandLine
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphGenerateCli.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 
+# The README's path on a scratch clone: a tutorial run in run/ and in the source tree, then
+# the tests still read only their own results and the tracked tree is unchanged
+add_test(NAME newcomerPath
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/newcomerPath.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(newcomerPath PROPERTIES SKIP_RETURN_CODE 77)
+
+# Mutated dictionaries of every tutorial through sphGenerate, sphSolve -dryRun and
+# sphSlamLoads: no crash, no hang, every refusal naming the file, nothing written changed
+add_test(NAME badInputCorpus
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/badInput/badInputCorpus.py ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} --count 600)
+
 # Our .vtp/.pvd output read with VTK's own Python readers (Debian python3-vtk9)
 add_test(NAME readOutputWithVtkPython
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/readWithVtk.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
@@ -50,6 +62,38 @@ if(SPH_TEST_SINGLE_PRECISION)
   add_test(NAME singlePrecision
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/singlePrecision.sh ${CMAKE_BINARY_DIR}/singlePrecision/bin
                    ${PROJECT_SOURCE_DIR})
+endif()
+
+# The sanitizer variant (SPH_SANITIZE) built beside this one in <build>/sanitize, as the
+# single-precision one is, and tested (label sanitize): the unit tests, the command-line
+# test (every error path) and two short solver cases run clean under ASan and UBSan
+option(SPH_TEST_SANITIZE "Also build the sanitizer variant in <build>/sanitize and test it" OFF)
+if(SPH_TEST_SANITIZE)
+  cmake_host_system_information(RESULT SPH_CORES QUERY NUMBER_OF_LOGICAL_CORES)
+  add_custom_target(sanitizeBuild ALL
+    COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_BINARY_DIR}/sanitize
+            -DSPH_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
+            > ${CMAKE_BINARY_DIR}/sanitize.log
+    COMMAND ${CMAKE_COMMAND} -E env --unset=MAKEFLAGS --unset=MFLAGS --unset=MAKELEVEL
+            ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR}/sanitize -j ${SPH_CORES}
+            --target sphGenerate sphSolve sphSlamLoads unitTests >> ${CMAKE_BINARY_DIR}/sanitize.log
+    COMMENT "Building the sanitizer variant in ${CMAKE_BINARY_DIR}/sanitize")
+  if(SPH_TEST_SINGLE_PRECISION)
+    add_dependencies(sanitizeBuild singlePrecisionBuild)  # one nested build at a time
+  endif()
+  set(SPH_SANITIZE_ENV "SPH_ETC=${PROJECT_SOURCE_DIR}/etc"
+      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:exitcode=1"
+      "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  add_test(NAME sanitize_unitTests COMMAND ${CMAKE_BINARY_DIR}/sanitize/tests/unitTests)
+  add_test(NAME sanitize_commandLine
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphGenerateCli.sh ${CMAKE_BINARY_DIR}/sanitize/bin ${PROJECT_SOURCE_DIR})
+  foreach(case restart blowUp)
+    add_test(NAME sanitize_${case}
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/solverRegression.py
+                     ${CMAKE_BINARY_DIR}/sanitize/bin ${PROJECT_SOURCE_DIR} ${case})
+  endforeach()
+  set_tests_properties(sanitize_unitTests sanitize_commandLine sanitize_restart sanitize_blowUp
+                       PROPERTIES LABELS sanitize ENVIRONMENT "${SPH_SANITIZE_ENV}")
 endif()
 
 # sphSolve on coarse versions of the tutorials (tests/regression/solverRegression.py)

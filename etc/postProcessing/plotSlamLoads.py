@@ -41,28 +41,43 @@ folder = sys.argv[1]
 refs = summary(folder)
 names, force = read(os.path.join(folder, "force.csv"))
 coefficient = "C_F" if "C_F" in names else "Cs" if "Cs" in names else None
+body = os.path.basename(os.path.normpath(folder))
+case = os.path.basename(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(folder)))))
+# one colour and line style per theory, the same in every panel
+STYLES = [("Wagner", "tab:red", "--"), ("von Karman", "tab:green", "-."), ("Zhao & Faltinsen", "tab:purple", ":"),
+          ("Campbell & Weynberg", "tab:orange", (0, (6, 2, 1, 2)))]
+
+
+def style(reference):
+    for name, colour, line in STYLES:
+        if reference.startswith(name):  # a theory's mean over the window: its colour, dotted
+            return {"color": colour, "ls": (0, (1, 1.5)) if "window mean" in reference else line, "lw": 1.4}
+    return {"color": "tab:gray", "ls": (0, (1, 1)), "lw": 1.2}
+
 
 fig, axes = plt.subplots(1, 2 if coefficient else 1, figsize=(11 if coefficient else 6, 4), squeeze=False)
 ax = axes[0][0]
-ax.plot(force["time"], force["F"], lw=0.8, label="simulation")
+ax.plot(force["time"], force["F"], color="tab:blue", lw=0.8, label="simulation")
 for n, label in [("F_wagner", "Wagner"), ("F_vonKarman", "von Karman"), ("F_zhaoFaltinsen", "Zhao & Faltinsen")]:
     if n in force:
-        ax.plot(force["time"], force[n], "--", label=label)
+        ax.plot(force["time"], force[n], label=label, **style(label))
 ax.set_xlabel("t [s]")
-ax.set_ylabel("F [N/m] (whole body)")
+ax.set_ylabel("F [N/m] (whole body, per metre of span)")
+ax.set_title(f"{case}: vertical force on {body}")
 ax.legend()
 if coefficient:
     ax = axes[0][1]
-    ax.plot(force["tau"], force[coefficient], lw=0.8, label="simulation")
+    ax.plot(force["tau"], force[coefficient], color="tab:blue", lw=0.8, label="simulation")
     key = coefficient + " (window mean)"
     for reference, value, sim in refs.get(key, []):
-        ax.axhline(value, ls="--", label="%s %.3g" % (reference, value))
+        ax.axhline(value, label="%s %.3g" % (reference, value), **style(reference))
     if key in refs:
         ax.axhline(refs[key][0][2], color="k", lw=1.5, label="window mean %.3g" % refs[key][0][2])
     if "Cs_campbellWeynberg" in force:
-        ax.plot(force["tau"], force["Cs_campbellWeynberg"], ":", label="Campbell & Weynberg")
+        ax.plot(force["tau"], force["Cs_campbellWeynberg"], label="Campbell & Weynberg", **style("Campbell & Weynberg"))
     ax.set_xlabel("tau = t - t0 [s]")
-    ax.set_ylabel(coefficient)
+    ax.set_ylabel(("C_F = F / (rho V^3 tau)" if coefficient == "C_F" else "Cs = F / (0.5 rho D V^2)") + " [-]")
+    ax.set_title(f"{case}: slamming coefficient of {body}")
     if key in refs:
         lo = min(v for r in refs[key] for v in r[1:]) * 0.3
         hi = max(v for r in refs[key] for v in r[1:]) * 1.6
@@ -78,15 +93,18 @@ if os.path.exists(os.path.join(folder, "profiles.csv")):
     _, prof = read(os.path.join(folder, "profiles.csv"))
     _, mean = read(os.path.join(folder, "profileMean.csv"))
     fig, ax = plt.subplots(figsize=(6.5, 4))
-    for t in sorted(set(prof["time"])):
+    times = sorted(set(prof["time"]))
+    shades = plt.cm.viridis([i / max(1, len(times) - 1) * 0.85 for i in range(len(times))])
+    for t, shade in zip(times, shades):
         s = [x for x, tt in zip(prof["s"], prof["time"]) if tt == t]
         cp = [x for x, tt in zip(prof["Cp"], prof["time"]) if tt == t]
-        ax.plot(s, cp, lw=0.7, alpha=0.8, label="t = %.4g s" % t)
+        ax.plot(s, cp, color=shade, lw=0.8, label="t = %.4g s" % t)
     ax.plot(mean["s"], mean["Cp"], "k", lw=2, label="window mean")
     for reference, value, _ in refs.get("Cp_max (window-mean profile)", []):
-        ax.axhline(value, ls="--", lw=0.8, label="Cp_max %s %.3g" % (reference, value))
-    ax.set_xlabel("x / (V tau)")
-    ax.set_ylabel("Cp = p / (0.5 rho V^2)")
+        ax.axhline(value, label="Cp_max %s %.3g" % (reference, value), **style(reference))
+    ax.set_xlabel("x / (V tau) [-] (distance from the keel along the face)")
+    ax.set_ylabel("Cp = p / (0.5 rho V^2) [-]")
+    ax.set_title(f"{case}: pressure along the face of {body}")
     wet = [x for x, w in zip(prof["s"], prof["wet"]) if w > 0]
     ax.set_xlim(0, 1.3 * max(wet) if wet else 1)
     peak = max(mean["Cp"]) if mean["Cp"] else 1
@@ -97,10 +115,14 @@ if os.path.exists(os.path.join(folder, "profiles.csv")):
 
     names, hist = read(os.path.join(folder, "sensors.csv"))
     fig, ax = plt.subplots(figsize=(6.5, 4))
-    for n in names[2:]:
-        ax.plot(hist["time"], hist[n], lw=0.7, label=n)
+    lines = ["-", "--", "-.", ":"]
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for k, n in enumerate(names[2:]):
+        ax.plot(hist["time"], hist[n], lw=0.7, color=colours[k % len(colours)], ls=lines[(k // len(colours)) % len(lines)],
+                label=n)
     ax.set_xlabel("t [s]")
-    ax.set_ylabel("Cp")
-    ax.legend(fontsize=7)
+    ax.set_ylabel("Cp = p / (0.5 rho V^2) [-]")
+    ax.set_title(f"{case}: pressure sensors on {body}")
+    ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()
     fig.savefig(os.path.join(folder, "sensors.png"), dpi=120)

@@ -151,13 +151,14 @@ def main():
         a.plot(1e3 * t, v, label="sphSolve")
         a.plot(YETTOU_T_MS, YETTOU_V, "o", label="Yettou et al. 2006")
         a.set_ylabel("downward velocity [m/s]")
+        a.set_title(f"Wedge drop ({os.path.basename(os.path.abspath(args.case))}): velocity and force")
         a.legend()
         b.plot(1e3 * t, force / 1e3, lw=0.6, label="free drop")
         if other is not None:
-            b.plot(1e3 * other["time"], other["F"] / 1e3, lw=0.6, label="at constant velocity")
+            b.plot(1e3 * other["time"], other["F"] / 1e3, lw=0.6, ls="--", label="at constant velocity")
             b.legend()
         b.set_xlabel("t after first contact [ms]")
-        b.set_ylabel("fluid force [kN/m]")
+        b.set_ylabel("fluid force [kN/m] (whole wedge)")
         fig.tight_layout()
         fig.savefig(os.path.join(args.case, "wedgeDrop.png"), dpi=120)
     if args.tolerance is not None and worst > args.tolerance:

@@ -29,11 +29,17 @@ public:
     //- Time folders present, sorted by time value
     std::vector<TimeFolder> times() const;
 
+    //- A case used only to check it (sphSolve -dryRun): what would write a file in it
+    //  (function-object tables, records, time folders) writes nothing
+    void setCheckOnly() { checkOnly_ = true; }
+    bool checkOnly() const { return checkOnly_; }
+
     //- Folder name of a time value: shortest form that reads back to the value at the precision
     static std::string timeName(Real t, int precision = 6);
 
 private:
     std::filesystem::path root_;
+    bool checkOnly_ = false;
 };
 
 }  // namespace sph

@@ -23,6 +23,7 @@ bool SampleSchedule::due(Real t) {
 }
 
 TableFile openFunctionObjectFile(const Case& c, const std::string& name, const std::string& startTimeName) {
+    if (c.checkOnly()) return TableFile();  // a dry run: rows go nowhere
     const auto folder = c.root() / "postProcessing" / name / startTimeName;
     std::error_code ec;
     std::filesystem::create_directories(folder, ec);

@@ -93,7 +93,7 @@ GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
             if (region.has(key)) {
                 if (properties.subDict("equationOfState").word("type") != "idealGas")
                     region.error(key, std::string("a region's own ") + key +
-                                          " is for gases (equationOfState idealGas); a liquid's regions share the lattice "
+                                          " is for gases (equationOfState: {type: idealGas} in constant/fluidProperties); a liquid's regions share the lattice "
                                           "dx and take the hydrostatic state");
                 const Real value = region.scalar(key);
                 (std::string(key) == "spacing" ? r.spacing : std::string(key) == "density" ? r.density : r.pressure) = value;

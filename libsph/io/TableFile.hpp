@@ -14,18 +14,20 @@ namespace sph {
 
 class TableFile {
 public:
+    //- One that writes nothing (a dry run's)
     TableFile() = default;
     explicit TableFile(const std::filesystem::path& path) : stream_(path), path_(path) {
         if (!stream_) fail("cannot write " + path_.string());
     }
     template <class T>
     TableFile& operator<<(const T& value) {
-        stream_ << value;
+        if (!path_.empty()) stream_ << value;
         return *this;
     }
     void precision(int digits) { stream_.precision(digits); }
     //- Write out what is buffered; fail, naming the file, if it did not all go
     void flush() {
+        if (path_.empty()) return;
         stream_.flush();
         if (!stream_) fail("cannot write " + path_.string() + " (disk full or file size limit?)");
     }

@@ -14,6 +14,7 @@ namespace fs = std::filesystem;
 namespace sph {
 
 void writeTimeFolder(const Case& c, const std::string& timeName, double time, const std::vector<ParticleSet>& sets) {
+    if (c.checkOnly()) fail("internal: a check-only (dry) run would write time folder " + timeName);
     const std::string tag = std::to_string(::getpid());
     const fs::path final = c.timePath(timeName);
     const fs::path staging = c.root() / ("." + timeName + ".writing." + tag);
@@ -43,6 +44,7 @@ void writeTimeFolder(const Case& c, const std::string& timeName, double time, co
 
 int recoverInterruptedWrites(const Case& c) {
     int found = 0;
+    if (c.checkOnly()) return 0;
     std::vector<fs::path> entries;
     for (const auto& entry : fs::directory_iterator(c.root())) entries.push_back(entry.path());
     for (const auto& path : entries) {

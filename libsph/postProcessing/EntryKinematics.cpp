@@ -2,6 +2,7 @@
 
 #include "bodies/BodyMotion.hpp"
 #include "core/Error.hpp"
+#include "core/FormatPoint.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "postProcessing/FunctionObjectData.hpp"
 
@@ -19,13 +20,14 @@ EntryKinematics::EntryKinematics(std::string type, std::vector<Real> time, std::
     std::size_t k = 0;
     while (k < depth_.size() && depth_[k] < 0) ++k;
     if (k == depth_.size())
-        fail(source + ": the body does not reach the calm free surface by t = " + std::to_string(time_.back()) +
-             " s (its lowest point stays " + std::to_string(-depth_.back()) + " m above it)");
+        fail(source + ": the body does not reach the calm free surface by t = " + formatNumber(time_.back()) +
+             " s (its lowest point stays " + formatNumber(-depth_.back()) +
+             " m above it): check its shape in system/sphGenerateDict and its motion in constant/bodies");
     firstContact_ = k == 0 ? time_[0] - depth_[0] / speed_[0]
                            : time_[k - 1] + (time_[k] - time_[k - 1]) * (-depth_[k - 1]) / (depth_[k] - depth_[k - 1]);
     if (!(this->speed(firstContact_) > 0))
-        fail(source + ": the body is not moving down at first contact (t = " + std::to_string(firstContact_) +
-             " s, downward speed " + std::to_string(this->speed(firstContact_)) + " m/s)");
+        fail(source + ": the body is not moving down at first contact (t = " + formatNumber(firstContact_) +
+             " s, downward speed " + formatNumber(this->speed(firstContact_)) + " m/s): check its motion in constant/bodies");
 }
 
 Real EntryKinematics::linear(const std::vector<Real>& time, const std::vector<Real>& f, Real t) {

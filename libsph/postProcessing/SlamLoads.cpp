@@ -93,7 +93,15 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
 
     const auto ranges = parseTimeRanges(options.timeRanges);
     auto inRanges = [&](Real t) { return ranges.empty() || inTimeRanges(ranges, t); };
-    const FunctionObjectData forces = FunctionObjectData::read(c, dict.word("forces"), options.latestRunOnly);
+    // the recorded tables the dictionary names, read or refused naming the key
+    auto recorded = [&](const std::string& key) {
+        const std::string name = dict.word(key);
+        if (!std::filesystem::is_directory(c.root() / "postProcessing" / name))
+            dict.error(key, "no postProcessing/" + name + " in the case: run sphSolve with a function object named '" +
+                                name + "' in system/controlDict functions");
+        return FunctionObjectData::read(c, name, options.latestRunOnly);
+    };
+    const FunctionObjectData forces = recorded("forces");
     if (forces.rows.empty()) fail(forces.source + ": no samples");
     // the body's downward speed V(t) and depth zeta(t) (V tau at constant velocity)
     const EntryKinematics entry =
@@ -188,7 +196,7 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
     std::size_t sensorCount = 0;
     Real sensorCpMax = NAN, sensorCpMaxTime = NAN;
     if (dict.has("surfacePressure")) {
-        const FunctionObjectData data = FunctionObjectData::read(c, dict.word("surfacePressure"), options.latestRunOnly);
+        const FunctionObjectData data = recorded("surfacePressure");
         std::vector<Vec<2>> sensors;
         for (const auto& line : data.header) {
             double x, y;

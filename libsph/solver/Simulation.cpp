@@ -44,8 +44,6 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         properties.error("nu", std::string("the ") + (scheme_.stress ? "stress" : "laminar") +
                                    " viscosity of system/sphSchemes needs a kinematic viscosity nu > 0");
 
-    if (const int found = recoverInterruptedWrites(c))
-        std::printf("Tidied %d folder(s) left by an interrupted write\n", found);
     const auto times = c.times();
     if (times.empty()) fail(c.root().string() + ": no time folder to start from: run sphGenerate first");
     TimeFolder start = times.back();
@@ -144,6 +142,16 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     if (scheme_.damping) setUpDamping(periodic);
     warnOfReflections(periodic, log);
     const Real support = kernelSupport(scheme_.kernel) * h_;
+    {  // a domain of more cells than memory holds: say where it came from
+        double cells = 1;
+        for (int d = 0; d < D; ++d) cells *= std::ceil(double(domain_.max[d] - domain_.min[d]) / (0.5 * support)) + 4;
+        if (cells > 5e8)
+            fail((control_.domain ? control_.domainWhere
+                                  : "the particles of " + c.timePath(start.name).string() + " (system/sphGenerateDict)") +
+                 ": the domain " + formatPoint<D>(domain_.min) + " to " + formatPoint<D>(domain_.max) + " holds " +
+                 formatNumber(cells) + " neighbour cells of " + formatNumber(0.5 * support) +
+                 " m, more than 5e8: check the geometry, or set a smaller domain in system/controlDict");
+    }
     grid_ = CellGrid<D>::cover(domain_, 0.5 * support, 2, periodic);
     solidCells_.resize(solids_.size());
     for (std::size_t k = 0; k < solids_.size(); ++k) {
@@ -203,7 +211,7 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         if (FreeBody<D>* body = freeBodies_[k]) {
             if (!sets_[solids_[k]].attributes().count("fluidForce")) updateFreeBodyLoads(k);  // a fresh start; a restart has them
             body->storeState(sets_[solids_[k]]);
-            body->openRecord((c.root() / "postProcessing" / "bodies" / start.name / (sets_[solids_[k]].name() + ".dat")).string());
+            if (!c.checkOnly()) body->openRecord((c.root() / "postProcessing" / "bodies" / start.name / (sets_[solids_[k]].name() + ".dat")).string());
             body->record(time_);
         }
     functions_ = makeFunctionObjects<D>(c, start.name, *this);
@@ -870,10 +878,12 @@ int runOrCheck(const Case& c, bool dryRun) {
 }
 }  // namespace
 
-int runSolver(const Case& c, bool dryRun) {
-    // the dimension is that of the particle files of the start time
+int runSolver(const Case& given, bool dryRun) {
+    Case c = given;
+    if (dryRun) c.setCheckOnly();
     if (const int found = recoverInterruptedWrites(c))
         std::printf("Tidied %d folder(s) left by an interrupted write\n", found);
+    // the dimension is that of the particle files of the start time
     const auto times = c.times();
     if (times.empty()) fail(c.root().string() + ": no time folder to start from: run sphGenerate first");
     const auto sets = readTimeFolder(c, times.front().name);

@@ -61,10 +61,10 @@ if plot:
     ys = np.linspace(0, L, 200)
     for t, y, u in profiles:
         if any(abs(t - s) < 1e-9 for s in (0.05, 0.1, 0.2, 0.5, 1.0)):
-            plt.plot(exact(ys, t) / umax, ys / L, "k-", lw=0.8)
-            plt.plot(u / umax, y / L, ".", ms=3, label=f"t = {t:g} s")
-    plt.xlabel("u / u_max")
-    plt.ylabel("y / L")
+            dots = plt.plot(u / umax, y / L, ".", ms=3, label=f"t = {t:g} s")[0]
+            plt.plot(exact(ys, t) / umax, ys / L, "-", lw=0.8, color=dots.get_color())
+    plt.xlabel("u / u_max [-]")
+    plt.ylabel("y / L [-]")
     plt.legend()
     plt.title("Poiseuille flow: sphSolve (dots), series solution (lines)")
     plt.tight_layout()
