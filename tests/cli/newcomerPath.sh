@@ -13,6 +13,7 @@ if ! git -C "$src" rev-parse --git-dir > /dev/null 2>&1; then
 fi
 export PATH="$bin:$PATH"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+chmod 755 "$work"
 failures=0
 check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; failures=$((failures + 1)); fi; }
 
@@ -26,19 +27,19 @@ coarse() {  # a quick version of the wedge entry: dx 0.02 m, 4 ms
     echo "plots: false" >> "$1/system/slamLoadsDict"
 }
 sphCloneCase tutorials/wedgeEntry run/wedgeEntry > /dev/null && coarse run/wedgeEntry
-run/wedgeEntry/Allrun > out 2>&1; rc=$?
+run/wedgeEntry/Allrun > "$work/out" 2>&1; rc=$?
 check "the README's first command: the tutorial runs in run/ (sphGenerate, sphSolve, sphSlamLoads)" \
       "[ $rc -eq 0 ] && [ -f run/wedgeEntry/postProcessing/sphSlamLoads/wedge/summary.txt ]"
 check "and the source tree is as cloned (run/ ignored)" "[ -z \"\$(git status --porcelain)\" ]"
 
 # the old way: the tutorial run where it lies, leaving results in tutorials/wedgeEntry
 coarse tutorials/wedgeEntry
-tutorials/wedgeEntry/Allrun > out 2>&1; rc=$?
+tutorials/wedgeEntry/Allrun > "$work/out" 2>&1; rc=$?
 check "the tutorial also runs inside the source tree" "[ $rc -eq 0 ] && [ -d tutorials/wedgeEntry/0.004 ]"
 git checkout --quiet -- tutorials/wedgeEntry  # its dictionaries back, its results left in place
-bash tests/cli/sphGenerateCli.sh "$bin" "$PWD" > out 2>&1; rc=$?
-check "the command-line test passes beside those results" "[ $rc -eq 0 ] || { grep FAIL out; false; }"
-/usr/bin/python3 - "$bin" "$PWD" > out 2>&1 <<'PY'
+bash tests/cli/sphGenerateCli.sh "$bin" "$PWD" > "$work/out" 2>&1; rc=$?
+check "the command-line test passes beside those results" "[ $rc -eq 0 ] || { grep FAIL "$work/out"; false; }"
+/usr/bin/python3 - "$bin" "$PWD" > "$work/out" 2>&1 <<'PY'
 import os, sys
 sys.path.insert(0, os.path.join(sys.argv[2], "tests", "regression"))
 from caseTools import Case
@@ -48,7 +49,7 @@ print("copied results:", left)
 sys.exit(1 if left else 0)
 PY
 rc=$?
-check "a test's copy of the tutorial holds none of those results" "[ $rc -eq 0 ] || { cat out; false; }"
+check "a test's copy of the tutorial holds none of those results" "[ $rc -eq 0 ] || { cat "$work/out"; false; }"
 
 echo "$failures failure(s)"
 [ $failures -eq 0 ]

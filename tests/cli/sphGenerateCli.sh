@@ -6,6 +6,7 @@ set -u
 bin=$1; src=$2
 export SPH_ETC="$src/etc" PATH="$bin:$PATH"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+chmod 755 "$work"  # the read-only case check runs as nobody, who must reach the case
 failures=0
 check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; failures=$((failures + 1)); fi; }
 
@@ -83,7 +84,7 @@ check "sphSolve: the earlier time folders intact, nothing half-written left" "[ 
 if [ "$(id -u)" -eq 0 ] && command -v setpriv > /dev/null; then
     chmod a-w . && setpriv --reuid=nobody --regid=nogroup --clear-groups sphSolve > out 2> err; rc=$?
     chmod u+w .
-    check "sphSolve in a read-only case: a message, exit non-zero, 0/ intact" "[ $rc -ne 0 ] && grep -q 'cannot' err && [ \"\$(sum)\" = \"$before\" ]"
+    check "sphSolve in a read-only case: a message, exit non-zero, 0/ intact" "[ $rc -ne 0 ] && grep -q 'cannot write time folder' err && [ \"\$(sum)\" = \"$before\" ]"
 fi
 sed -i 's/^endTime: .*/endTime: -1/' system/controlDict
 sphSolve > out 2> err; rc=$?
