@@ -81,19 +81,18 @@ if(SPH_TEST_SANITIZE)
   if(SPH_TEST_SINGLE_PRECISION)
     add_dependencies(sanitizeBuild singlePrecisionBuild)  # one nested build at a time
   endif()
-  set(SPH_SANITIZE_ENV "SPH_ETC=${PROJECT_SOURCE_DIR}/etc"
-      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:exitcode=1"
-      "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
-  add_test(NAME sanitize_unitTests COMMAND ${CMAKE_BINARY_DIR}/sanitize/tests/unitTests)
+  # fails on any report; {bin}: the variant's applications, their stderr logged
+  set(SPH_SANITIZED bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sanitized.sh ${CMAKE_BINARY_DIR}/sanitize/bin)
+  add_test(NAME sanitize_unitTests COMMAND ${SPH_SANITIZED} ${CMAKE_BINARY_DIR}/sanitize/tests/unitTests)
   add_test(NAME sanitize_commandLine
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphGenerateCli.sh ${CMAKE_BINARY_DIR}/sanitize/bin ${PROJECT_SOURCE_DIR})
+           COMMAND ${SPH_SANITIZED} bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphGenerateCli.sh {bin} ${PROJECT_SOURCE_DIR})
   foreach(case restart blowUp)
     add_test(NAME sanitize_${case}
-             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/solverRegression.py
-                     ${CMAKE_BINARY_DIR}/sanitize/bin ${PROJECT_SOURCE_DIR} ${case})
+             COMMAND ${SPH_SANITIZED} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/solverRegression.py
+                     {bin} ${PROJECT_SOURCE_DIR} ${case})
   endforeach()
   set_tests_properties(sanitize_unitTests sanitize_commandLine sanitize_restart sanitize_blowUp
-                       PROPERTIES LABELS sanitize ENVIRONMENT "${SPH_SANITIZE_ENV}")
+                       PROPERTIES LABELS sanitize ENVIRONMENT "SPH_ETC=${PROJECT_SOURCE_DIR}/etc")
 endif()
 
 # sphSolve on coarse versions of the tutorials (tests/regression/solverRegression.py)

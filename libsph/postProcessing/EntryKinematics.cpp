@@ -27,7 +27,7 @@ EntryKinematics::EntryKinematics(std::string type, std::vector<Real> time, std::
                            : time_[k - 1] + (time_[k] - time_[k - 1]) * (-depth_[k - 1]) / (depth_[k] - depth_[k - 1]);
     if (!(this->speed(firstContact_) > 0))
         fail(source + ": the body is not moving down at first contact (t = " + formatNumber(firstContact_) +
-             " s, downward speed " + formatNumber(this->speed(firstContact_)) + " m/s): check its motion in constant/bodies");
+             " s, downward speed " + formatNumber(this->speed(firstContact_)) + " m/s): check its motion in constant/bodies and its place in system/sphGenerateDict");
 }
 
 Real EntryKinematics::linear(const std::vector<Real>& time, const std::vector<Real>& f, Real t) {

@@ -36,7 +36,8 @@ void Simulation<D>::readBodyMotions(const Case& c) {
             for (const std::size_t s : solids_)
                 if (sets_[s].kind() == SetKind::body) names.push_back(sets_[s].name());
             body.error("name", "no body '" + name + "' in the start time folder" +
-                                   (names.empty() ? std::string(" (it has none)") : "; did you mean '" + closestMatch(name, names) + "'?"));
+                                   (names.empty() ? std::string(" (it has none)") : "; did you mean '" + closestMatch(name, names) + "'?") +
+                                   " (bodies are made by sphGenerate from the bodies of system/sphGenerateDict)");
         }
         const Dictionary motion = body.subDict("motion");
         if (motion.word("type") == "free") {

@@ -153,7 +153,7 @@ def mutants(tutorial, case, rng):
                 copy["name"] = copy["name"] + "Copy"
                 twice["bodies"].append(copy)
                 add("two overlapping bodies", yaml.safe_dump(twice))
-            add("dx 1e-7 (a typo)", set_key(text, "dx", "1e-7"))
+            add("dx 1e-9 (a typo)", set_key(text, "dx", "1e-9"))
         if d == "system/controlDict":
             add("endTime before startTime", set_key(set_key(set_key(text, "startFrom", "startTime"), "startTime", "1"),
                                                    "endTime", "0.5"))
