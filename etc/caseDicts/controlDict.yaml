@@ -66,12 +66,24 @@ keys:
     type: dict
     optional: true
     doc: >-
-      the box particles must stay in (a particle leaving it stops the run); absent - the
-      bounding box of the initial particles (and of their mirror image where a symmetry
-      plane halves the case) grown by a quarter of its size on every side
+      the box particles must stay in (what happens to one that leaves it: leavingDomain);
+      absent - the bounding box of the initial particles (and of their mirror image where a
+      symmetry plane halves the case) grown by a quarter of its size on every side
     keys:
       min: {type: vector, unit: m, required: true, doc: lower corner}
       max: {type: vector, unit: m, required: true, doc: upper corner}
+  leavingDomain:
+    type: word
+    choices: [stop, remove]
+    default: stop
+    doc: >-
+      a fluid particle that leaves the domain (a jet over an open top wall and away): stop -
+      the run stops as a blow-up, naming the particle; remove - the particle is removed and
+      the run goes on (as DualSPHysics's excluded particles), the count and mass removed
+      logged at each removal and at the end, and kept in the fluid's time folders
+      (removedParticles, removedMass) so that a restart goes on counting. A non-finite
+      state, or a density or speed outside the limits, still stops the run. Not with the
+      arkode or predictorCorrector integrators
   limits:
     type: dict
     doc: bounds whose violation stops the run as a blow-up

@@ -111,7 +111,8 @@ GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
         b.shape = readShape<D>(body, "shape", dx);
         b.referencePoint = body.has("referencePoint") ? body.vector<D>("referencePoint") : b.shape->centroid();
         b.conforming = body.has("particles") ? body.word("particles") == "conforming" : D == 2;
-        if (b.conforming && b.shape->innerCurve(0.5 * dx, dx).empty())
+        // (asked with a coarse spacing: the whole curve at dx may be vast when dx is a typo)
+        if (b.conforming && b.shape->innerCurve(0.5 * dx, std::max<Real>(dx, b.shape->featureSize())).empty())
             body.error("particles", "conforming layers are available for 2D shapes only; use lattice");
         spec.bodies.push_back(std::move(b));
     }

@@ -14,7 +14,7 @@ namespace sph {
 template <int D>
 void Simulation<D>::step(Real dt) {
     ParticleSet& fluid = sets_[fluid_];
-    const std::size_t n = fluid.size();
+    std::size_t n = fluid.size();
     const Real half = 0.5 * dt;
     double t0 = wallSeconds();
     {
@@ -34,6 +34,7 @@ void Simulation<D>::step(Real dt) {
     moveBodies(dt);
     double t1 = wallSeconds();
     sortFluid();
+    n = fluid.size();  // less any particle that left the domain (leavingDomain remove)
     buildMirrors();
     double t2 = wallSeconds();
     evaluateDensityRate();

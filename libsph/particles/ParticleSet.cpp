@@ -1,5 +1,7 @@
 #include "particles/ParticleSet.hpp"
 
+#include <algorithm>
+
 #include "core/Error.hpp"
 
 namespace sph {
@@ -77,6 +79,22 @@ void ParticleSet::reorder(const std::vector<Label>& order) {
             for (int d = 0; d < c; ++d) scratch_[k * c + d] = f.values[order[k] * c + d];
         f.values.swap(scratch_);
     }
+}
+
+void ParticleSet::keepOnly(const std::vector<char>& keep) {
+    if (keep.size() != size_) fail("particle set '" + name_ + "': keepOnly needs one flag per particle");
+    std::size_t kept = 0;
+    for (auto& f : fields_) {
+        const int c = f.components;
+        kept = 0;
+        for (std::size_t i = 0; i < size_; ++i)
+            if (keep[i]) {
+                for (int d = 0; d < c; ++d) f.values[kept * c + d] = f.values[i * c + d];
+                ++kept;
+            }
+        f.values.resize(kept * c);
+    }
+    size_ = fields_.empty() ? static_cast<std::size_t>(std::count_if(keep.begin(), keep.end(), [](char k) { return k != 0; })) : kept;
 }
 
 std::size_t ParticleSet::bytes() const {

@@ -54,6 +54,8 @@ public:
     void resize(std::size_t n);
     //- Permute every field: particle k becomes the old particle order[k]
     void reorder(const std::vector<Label>& order);
+    //- Keep the particles whose keep[i] is true, in their order (the others are removed)
+    void keepOnly(const std::vector<char>& keep);
     //- Start of a field's values
     Real* data(const std::string& name) { return field(name).values.data(); }
     const Real* data(const std::string& name) const { return field(name).values.data(); }

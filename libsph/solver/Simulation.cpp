@@ -35,6 +35,9 @@ template <int D>
 Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     control_ = RunControl::read(c);
     scheme_ = SchemeSettings::read(c);
+    if (control_.removeLeaving && (scheme_.arkode || scheme_.predictorCorrector))
+        fail(c.system("controlDict").string() + ": 'leavingDomain': remove works with the kickDriftKick integrator only "
+             "(system/sphSchemes integrator)");
     const Dictionary properties = Dictionary::read(c.constant("fluidProperties"), "fluidProperties");
     eos_ = EquationOfState::fromProperties(properties);
     gravity_ = properties.vector<D>("gravity");
@@ -422,7 +425,11 @@ void Simulation<D>::printHeader(const std::string& startName) const {
 template <int D>
 void Simulation<D>::sortFluid() {
     ParticleSet& fluid = sets_[fluid_];
-    const long outside = fluidCells_.build(grid_, fluid.data("position"), fluid.size());
+    long outside = fluidCells_.build(grid_, fluid.data("position"), fluid.size());
+    if (outside >= 0 && control_.removeLeaving) {
+        removeLeavingParticles();
+        outside = fluidCells_.build(grid_, fluid.data("position"), fluid.size());
+    }
     if (outside >= 0) {
         std::ostringstream s;
         s << "blow-up at t = " << time_ << " s (step " << step_ << "): fluid particle at "
@@ -431,6 +438,34 @@ void Simulation<D>::sortFluid() {
         fail(s.str());
     }
     fluid.reorder(fluidCells_.order());
+}
+
+template <int D>
+void Simulation<D>::removeLeavingParticles() {
+    ParticleSet& fluid = sets_[fluid_];
+    const std::size_t n = fluid.size();
+    const Real* x = fluid.data("position");
+    const Real* m = fluid.data("mass");
+    std::vector<char> keep(n, 1);
+    std::size_t removed = 0;
+    Real mass = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        bool finite = true, inside = true;
+        for (int d = 0; d < D; ++d) {
+            finite = finite && std::isfinite(x[i * D + d]);
+            inside = inside && x[i * D + d] >= domain_.min[d] && x[i * D + d] <= domain_.max[d];
+        }
+        if (finite && !inside) keep[i] = 0, ++removed, mass += m[i];  // a non-finite one stops the run
+    }
+    if (removed == 0) return;
+    if (removed == n) fail("at t = " + formatNumber(time_) + " s every fluid particle has left the domain");
+    fluid.keepOnly(keep);
+    auto& a = fluid.attributes();
+    if (!a.count("removedParticles")) a["removedParticles"] = {0}, a["removedMass"] = {0};
+    a["removedParticles"][0] += removed;
+    a["removedMass"][0] += mass;
+    std::printf("  removed %zu fluid particle(s) leaving the domain at t = %.9g s (mass %.6g kg); in all %.0f, %.6g kg\n",
+                removed, time_, mass, a["removedParticles"][0], a["removedMass"][0]);
 }
 
 template <int D>
@@ -857,6 +892,12 @@ int Simulation<D>::run() {
     }
     std::printf("\nEnd: %ld steps, %.1f s wall time, %.3g particle-steps/s\n", step_ - firstStep, seconds(),
                 static_cast<double>(particles) * (step_ - firstStep) / std::max<double>(seconds(), 1e-9));
+    if (control_.removeLeaving) {
+        const auto& a = sets_[fluid_].attributes();
+        const bool any = a.count("removedParticles") != 0;
+        std::printf("Removed (leavingDomain remove): %.0f fluid particles, %.6g kg, since generation; %zu remain\n",
+                    any ? a.at("removedParticles")[0] : 0.0, any ? a.at("removedMass")[0] : 0.0, sets_[fluid_].size());
+    }
     std::printf("Neighbours per fluid particle (fluid and solid, last step): %.1f\n",
                 static_cast<double>(pairCount()) / std::max<std::size_t>(1, particles));
     const PhaseTimes& p = times_;

@@ -76,6 +76,9 @@ private:
     void bindScheme();  // SchemeBinding.cpp
     SolidArrays<D> solidArrays(std::size_t solid);
     void sortFluid();
+    //- leavingDomain remove: drop the fluid particles outside the domain, counted in the
+    //  fluid's attributes removedParticles and removedMass
+    void removeLeavingParticles();
     RatesInput<D> ratesInput();
     RatesInput<D> ratesInput(const FluidArrays<D>& fluid);
     //- dy/dt for the arkode integrator, y = (x, v, rho) of the fluid in its stored order

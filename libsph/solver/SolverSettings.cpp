@@ -81,6 +81,7 @@ RunControl RunControl::read(const Case& c) {
         r.domain = std::make_pair(box.scalarList("min"), box.scalarList("max"));
         r.domainWhere = box.where();
     }
+    r.removeLeaving = d.word("leavingDomain") == "remove";
     r.densityRatio = d.subDict("limits").scalar("densityRatio");
     if (d.subDict("limits").has("speed")) r.speedLimit = d.subDict("limits").scalar("speed");
     return r;

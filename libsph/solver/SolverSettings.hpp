@@ -54,6 +54,7 @@ struct RunControl {
     long logInterval = 200;
     std::optional<std::pair<std::vector<Real>, std::vector<Real>>> domain;
     std::string domainWhere;
+    bool removeLeaving = false;  // leavingDomain: remove (else stop)
     Real densityRatio = 1.5;
     std::optional<Real> speedLimit;
 

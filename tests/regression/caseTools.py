@@ -23,7 +23,7 @@ class Case:
 
     def __init__(self, bindir, srcdir, tutorial):
         self.bin = bindir
-        os.environ["SPH_ETC"] = os.path.join(srcdir, "etc")
+        os.environ["SPH_ETC"] = os.path.abspath(os.path.join(srcdir, "etc"))
         self.root = os.path.join(tempfile.mkdtemp(), tutorial)
         subprocess.run([os.path.join(bindir, "sphCloneCase"), os.path.join(srcdir, "tutorials", tutorial), self.root],
                        check=True, capture_output=True, text=True)
@@ -86,6 +86,10 @@ class Case:
         fd = out.GetFieldData()
         run = fd.GetAbstractArray("runId")
         self.own(relative, run.GetValue(0) if run is not None else None)
+        for i in range(fd.GetNumberOfArrays()):  # numeric field data: TimeValue, set attributes
+            a = fd.GetArray(i)
+            if a is not None:
+                data.setdefault("attributes", {})[a.GetName()] = vtk_to_numpy(a).copy()
         data["dx"] = fd.GetArray("particleSpacing").GetValue(0)
         data["time"] = fd.GetArray("TimeValue").GetValue(0)
         return data

@@ -14,6 +14,9 @@
   restart      a run restarted from a written time reproduces the next written state exactly
   interrupt    SIGINT writes the current state, exits 130, and the run continues from it
   blowUp       a violated limit stops the run with a message, exit 1, earlier states kept
+  leavingDomain  a blob thrown out of an open tank: a particle leaving the domain stops the
+               run by default; with leavingDomain remove the run goes on, mass at the start =
+               mass at the end + mass removed, and a restart continues bit for bit
   staleResults a test reads only what its own runs wrote: a copied case's time folders and
                tables (another run's id) are refused
   killDuringWrite  kill -9 at random moments while sphSolve writes a time folder every few
@@ -966,7 +969,44 @@ def kill_during_write():
     c.clean()
 
 
+def leaving_domain():
+    """A blob of water thrown up out of an open tank (dx = 0.02 m): by default a particle
+    leaving the domain stops the run; with leavingDomain remove the run goes on, and the mass
+    at the start is the mass at the end plus the mass removed, to round-off; a restart from a
+    written time continues the count and the state bit for bit."""
+    c = Case(bindir, srcdir, "damBreak")
+    c.write("system/sphGenerateDict", "dimension: 2\ndx: 0.02\ntank:\n  shape: {type: box, min: [0, 0], max: [1, 1]}\n"
+            "  openTop: true\nfluid:\n  - name: blob\n    shape: {type: box, min: [0.3, 0.1], max: [0.7, 0.4]}\n"
+            "    velocity: [0, 4]\n")
+    c.write("system/controlDict", "endTime: 0.6\nwriteInterval: 0.1\ndomain: {min: [-0.2, -0.2], max: [1.2, 1.05]}\n")
+    c.run("sphGenerate")
+    r = c.run("sphSolve", check=False)
+    report(failures, f"by default a particle leaving the domain stops the run (exit {r.returncode})",
+           r.returncode == 1 and "left the domain" in r.stderr)
+    for _, f in c.times()[1:]:  # the stopped run's folders: start again from 0
+        shutil.rmtree(os.path.join(c.root, os.path.dirname(f)))
+    c.edit("system/controlDict", "leavingDomain", "remove")
+    log = c.run("sphSolve").stdout
+    removals = log.count("removed ")
+    start, end = c.read("0/fluid.vtp"), c.read("0.6/fluid.vtp")
+    removed = end["attributes"].get("removedMass", [0])[0]
+    count = end["attributes"].get("removedParticles", [0])[0]
+    balance = abs(start["mass"].sum() - end["mass"].sum() - removed) / start["mass"].sum()
+    report(failures, f"with remove it runs to the end, removing {count:.0f} of {len(start['mass'])} particles "
+           f"in {removals} steps", count > 0 and removals >= 2 and len(end["mass"]) == len(start["mass"]) - count)
+    report(failures, f"mass at the start = mass at the end + mass removed (to {balance:.1e})", balance < 1e-12)
+    report(failures, "the log's last line counts them", f"Removed (leavingDomain remove): {count:.0f} fluid particles" in log)
+    shutil.rmtree(os.path.join(c.root, "0.6"))
+    c.run("sphSolve")
+    again = c.read("0.6/fluid.vtp")
+    same = all(np.array_equal(end[k], again[k]) for k in ("x", "velocity", "density", "pressure", "mass"))
+    report(failures, "a restart from 0.5 s continues the count and the state bit for bit",
+           same and again["attributes"]["removedMass"][0] == removed)
+    c.clean()
+
+
 {"freeBody3D": free_body_3d, "predictorCorrector": predictor_corrector, "dampingZone": damping_zone, "freeBody": free_body, "wedgeDrop": wedge_drop, "shearCavity": shear_cavity, "lidDrivenCavity": lid_driven_cavity, "shockTube": shock_tube, "wedgeEntry": wedge_entry, "symmetryPlane": symmetry_plane, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "poiseuilleStress": lambda: poiseuille("stress"), "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "damBreakConvergence": dam_break_convergence, "restart": restart, "interrupt": interrupt,
- "blowUp": blow_up, "staleResults": stale_results, "killDuringWrite": kill_during_write}[which]()
+ "blowUp": blow_up, "staleResults": stale_results, "killDuringWrite": kill_during_write,
+ "leavingDomain": leaving_domain}[which]()
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
