@@ -81,10 +81,14 @@ sed -i 's/^endTime: .*/endTime: 0.05/' system/controlDict
 (trap '' XFSZ; exec prlimit --fsize=20000 sphSolve) > out 2> err; rc=$?
 check "sphSolve: a time folder that cannot be written whole stops the run with a message" "[ $rc -ne 0 ] && grep -q 'cannot write time folder .*0.02' err"
 check "sphSolve: the earlier time folders intact, nothing half-written left" "[ \"\$(sum)\" = \"$before\" ] && [ ! -d 0.02 ] && [ -z \"\$(ls -A | grep '^\\.')\" ]"
-if [ "$(id -u)" -eq 0 ] && command -v setpriv > /dev/null; then
-    chmod a-w . && setpriv --reuid=nobody --regid=nogroup --clear-groups sphSolve > out 2> err; rc=$?
+asNobody() { setpriv --reuid=nobody --regid=nogroup --clear-groups "$@"; }
+if [ "$(id -u)" -eq 0 ] && command -v setpriv > /dev/null &&
+   asNobody sphSolve -help > /dev/null 2>&1 && asNobody test -r "$SPH_ETC/caseDicts/controlDict.yaml" -a -r system/controlDict; then
+    chmod a-w . && asNobody sphSolve > out 2> err; rc=$?
     chmod u+w .
     check "sphSolve in a read-only case: a message, exit non-zero, 0/ intact" "[ $rc -ne 0 ] && grep -q 'cannot write time folder' err && [ \"\$(sum)\" = \"$before\" ]"
+else
+    echo "skip - the read-only case (needs root, setpriv, and a build and case the user nobody can reach)"
 fi
 sed -i 's/^endTime: .*/endTime: -1/' system/controlDict
 sphSolve > out 2> err; rc=$?
