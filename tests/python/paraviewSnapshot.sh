@@ -45,3 +45,21 @@ for what, ok in [(f"snapshot.png is 1200 x 700 ({w} x {h})", (w, h) == (1200, 70
     failures += not ok
 sys.exit(1 if failures else 0)
 PY
+[ $? -eq 0 ] || exit 1
+# sphView -snapshot on the same case: the Point Gaussian view of every series, headless
+sphView -case . -snapshot view.png > log.sphView 2>&1 || { echo "FAIL - sphView -snapshot"; cat log.sphView; exit 1; }
+/usr/bin/python3 - <<'PY'
+import sys
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.util.numpy_support import vtk_to_numpy
+r = vtkPNGReader()
+r.SetFileName("view.png")
+r.Update()
+image = r.GetOutput()
+w, h, _ = image.GetDimensions()
+rgb = vtk_to_numpy(image.GetPointData().GetScalars())[:, :3].astype(int)
+coloured = ((rgb.max(axis=1) - rgb.min(axis=1)) > 100).sum()
+ok = (w, h) == (1200, 800) and coloured > 2000
+print(("ok   - " if ok else "FAIL - ") + f"sphView -snapshot: view.png {w} x {h}, {coloured} pixels coloured by pressure")
+sys.exit(0 if ok else 1)
+PY
