@@ -276,7 +276,7 @@ def hydrostatic3d():
     c.write("constant/fluidProperties", "rho0: 1000\nc0: 24.3\ngravity: [0, 0, -9.81]\n")
     c.run("sphGenerate")
     c.run("sphSolve")
-    rows = c.dat(os.path.join("postProcessing", "pressureProbes", "0", "pressureProbes.dat"))
+    rows = c.dat(os.path.join("postProcessing", "probes", "0", "probes.dat"))
     err = np.abs(rows[-1, 1:] / (1000 * 9.81 * (0.6 - np.array([0.1, 0.3]))) - 1).max()
     report(failures, f"3D probe pressure within 1% of rho0 g (H - z) after 1 s ({100 * err:.2f}%)", err < 0.01)
     x = c.read(c.times()[-1][1])["x"]
@@ -849,7 +849,7 @@ def damping_zone():
         return c
 
     def pulses(c):
-        d = c.dat(os.path.join("postProcessing", "pressureProbes", "0", "pressureProbes.dat"))
+        d = c.dat(os.path.join("postProcessing", "probes", "0", "probes.dat"))
         t, p = d[:, 0], d[:, 1]
         # direct pulse at 0.25 m / c0 + 1 ms = 6 ms; the bottom's echo at 0.75 m / c0 + 1 ms = 16 ms
         return np.abs(p[(t > 0.004) & (t < 0.0085)]).max(), np.abs(p[(t > 0.0145) & (t < 0.0185)]).max()
