@@ -1,7 +1,6 @@
 #include "bodies/FreeBody.hpp"
 
 #include "core/Error.hpp"
-#include "core/RunId.hpp"
 #include "dictionary/Dictionary.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -340,13 +339,9 @@ void FreeBody<D>::storeState(ParticleSet& body) const {
 }
 
 template <int D>
-void FreeBody<D>::openRecord(const std::string& file) {
-    std::error_code ec;
-    std::filesystem::create_directories(std::filesystem::path(file).parent_path(), ec);
-    if (ec) fail("cannot create " + std::filesystem::path(file).parent_path().string() + ": " + ec.message());
-    out_ = std::make_unique<TableFile>(file);
+void FreeBody<D>::openRecord(TableFile table) {
+    out_ = std::make_unique<TableFile>(std::move(table));
     out_->precision(12);
-    *out_ << "# run " << runId() << "\n";
     const char* axis[] = {"x", "y", "z"};
     if (D == 3)
         *out_ << "# Free body: centre of mass c, velocity v, acceleration a, fluid force F, orientation q (unit quaternion"

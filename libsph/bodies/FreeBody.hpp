@@ -71,8 +71,8 @@ public:
     Rotation<D> orientation() const;
     //- Keep the state in the set's attributes (for the written time folders)
     void storeState(ParticleSet& body) const;
-    //- Open postProcessing/bodies/<startTime>/<body>.dat and write its header
-    void openRecord(const std::string& file);
+    //- Record into table (postProcessing/bodies/<startTime>/<body>.dat) from now on; writes its header
+    void openRecord(TableFile table);
     //- Append the state at time t
     void record(Real t);
 

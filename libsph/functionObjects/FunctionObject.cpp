@@ -6,7 +6,6 @@
 #include "functionObjects/SurfacePressure.hpp"
 
 #include "core/Error.hpp"
-#include "core/RunId.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -23,14 +22,8 @@ bool SampleSchedule::due(Real t) {
 }
 
 TableFile openFunctionObjectFile(const Case& c, const std::string& name, const std::string& startTimeName) {
-    if (c.checkOnly()) return TableFile();  // a dry run: rows go nowhere
-    const auto folder = c.root() / "postProcessing" / name / startTimeName;
-    std::error_code ec;
-    std::filesystem::create_directories(folder, ec);
-    if (ec) fail("cannot create " + folder.string() + ": " + ec.message());
-    TableFile out(folder / (name + ".dat"));
+    TableFile out = openTable(c, c.root() / "postProcessing" / name / startTimeName / (name + ".dat"));
     out.precision(10);
-    out << "# run " << runId() << "\n";
     return out;
 }
 

@@ -1,6 +1,7 @@
 #include "neighbours/CellList.hpp"
 
 #include "core/Error.hpp"
+#include "core/FormatPoint.hpp"
 
 #include <cmath>
 
@@ -40,7 +41,10 @@ CellGrid<D> CellGrid<D>::cover(const BoundBox<D>& domain, Real cellSize, long re
             g.size[d] = cellSize;
         }
     }
-    if (static_cast<double>(g.count()) > 5e8) fail("the domain holds more than 5e8 neighbour cells: is it far too large?");
+    if (static_cast<double>(g.count()) > 5e8)
+        fail("the domain " + formatPoint<D>(domain.min) + " to " + formatPoint<D>(domain.max) + " holds " +
+             formatNumber(static_cast<double>(g.count())) + " neighbour cells of " + formatNumber(cellSize) +
+             " m, more than 5e8");
     return g;
 }
 

@@ -83,18 +83,18 @@ void ParticleSet::reorder(const std::vector<Label>& order) {
 
 void ParticleSet::keepOnly(const std::vector<char>& keep) {
     if (keep.size() != size_) fail("particle set '" + name_ + "': keepOnly needs one flag per particle");
-    std::size_t kept = 0;
+    const std::size_t kept = static_cast<std::size_t>(std::count_if(keep.begin(), keep.end(), [](char k) { return k != 0; }));
     for (auto& f : fields_) {
         const int c = f.components;
-        kept = 0;
+        std::size_t k = 0;
         for (std::size_t i = 0; i < size_; ++i)
             if (keep[i]) {
-                for (int d = 0; d < c; ++d) f.values[kept * c + d] = f.values[i * c + d];
-                ++kept;
+                for (int d = 0; d < c; ++d) f.values[k * c + d] = f.values[i * c + d];
+                ++k;
             }
         f.values.resize(kept * c);
     }
-    size_ = fields_.empty() ? static_cast<std::size_t>(std::count_if(keep.begin(), keep.end(), [](char k) { return k != 0; })) : kept;
+    size_ = kept;
 }
 
 std::size_t ParticleSet::bytes() const {

@@ -145,17 +145,13 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     if (scheme_.damping) setUpDamping(periodic);
     warnOfReflections(periodic, log);
     const Real support = kernelSupport(scheme_.kernel) * h_;
-    {  // a domain of more cells than memory holds: say where it came from
-        double cells = 1;
-        for (int d = 0; d < D; ++d) cells *= std::ceil(double(domain_.max[d] - domain_.min[d]) / (0.5 * support)) + 4;
-        if (cells > 5e8)
-            fail((control_.domain ? control_.domainWhere
-                                  : "the particles of " + c.timePath(start.name).string() + " (system/sphGenerateDict)") +
-                 ": the domain " + formatPoint<D>(domain_.min) + " to " + formatPoint<D>(domain_.max) + " holds " +
-                 formatNumber(cells) + " neighbour cells of " + formatNumber(0.5 * support) +
-                 " m, more than 5e8: check the geometry, or set a smaller domain in system/controlDict");
+    try {
+        grid_ = CellGrid<D>::cover(domain_, 0.5 * support, 2, periodic);
+    } catch (const Error& e) {  // too many cells: say where the domain came from
+        fail((control_.domain ? control_.domainWhere
+                              : "the particles of " + c.timePath(start.name).string() + " (system/sphGenerateDict)") +
+             ": " + e.what() + ": check the geometry, or set a smaller domain in system/controlDict");
     }
-    grid_ = CellGrid<D>::cover(domain_, 0.5 * support, 2, periodic);
     solidCells_.resize(solids_.size());
     for (std::size_t k = 0; k < solids_.size(); ++k) {
         ParticleSet& solid = sets_[solids_[k]];
@@ -180,10 +176,11 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         for (const auto& s : sets_) stateBytes += s.bytes();
         const double need = double(fluid.size()) * neighbours_.capacity * 2 * (sizeof(std::int32_t) + D * sizeof(Real)) +
                             4.0 * stateBytes;  // the state, its sort buffers, images and integrator copies
-        if (need > availableMemoryBytes())
+        const double have = availableMemoryBytes();
+        if (need > have)
             fail(c.timePath(start.name).string() + ": " + std::to_string(fluid.size()) +
                  " fluid particles need about " + formatBytes(need) + " of memory to run; the machine has " +
-                 formatBytes(availableMemoryBytes()) + " available: coarsen dx in system/sphGenerateDict and run sphGenerate again");
+                 formatBytes(have) + " available: coarsen dx in system/sphGenerateDict and run sphGenerate again");
     }
 
     if (control_.nThreads > 0) omp_set_num_threads(control_.nThreads);
@@ -214,7 +211,7 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         if (FreeBody<D>* body = freeBodies_[k]) {
             if (!sets_[solids_[k]].attributes().count("fluidForce")) updateFreeBodyLoads(k);  // a fresh start; a restart has them
             body->storeState(sets_[solids_[k]]);
-            if (!c.checkOnly()) body->openRecord((c.root() / "postProcessing" / "bodies" / start.name / (sets_[solids_[k]].name() + ".dat")).string());
+            body->openRecord(openTable(c, c.root() / "postProcessing" / "bodies" / start.name / (sets_[solids_[k]].name() + ".dat")));
             body->record(time_);
         }
     functions_ = makeFunctionObjects<D>(c, start.name, *this);

@@ -92,10 +92,7 @@ def prepare_base(bindir, srcdir, tutorial, root):
         r = run(*app)
         if r.returncode != 0:
             sys.exit(f"base case {tutorial}: {' '.join(app)} fails on the unmutated case:\n{r.stderr}")
-    # the base's files, the postProcessing/ of the short run included, are what must survive
-    if slam:
-        r = run("sphSlamLoads")
-    return case, slam
+    return case, slam  # its files, the short run's postProcessing/ included, are what must survive
 
 
 def mutants(tutorial, case, rng):

@@ -56,19 +56,17 @@ class Case:
         if run_id not in self.run_ids:
             raise StaleResult(f"{what} was written by run {run_id!r}, not by this test's runs {sorted(self.run_ids)}")
 
-    def dat(self, relative):
-        """A function object's table (postProcessing/...), checked to be this test's own."""
-        path = os.path.join(self.root, relative)
-        first = open(path).readline().split()
-        self.own(relative, first[2] if first[:2] == ["#", "run"] else None)
-        return np.loadtxt(path)
-
     def lines(self, relative):
-        """A function object's table as lines, checked to be this test's own."""
+        """A function object's table as lines, checked to be this test's own (its first line
+        is "# run <id>")."""
         text = open(os.path.join(self.root, relative)).read().splitlines()
         first = text[0].split() if text else []
         self.own(relative, first[2] if first[:2] == ["#", "run"] else None)
         return text
+
+    def dat(self, relative):
+        """A function object's table as numbers, checked to be this test's own."""
+        return np.loadtxt(self.lines(relative))
 
     def times(self, set_name="fluid"):
         root = ET.parse(os.path.join(self.root, set_name + ".pvd")).getroot()
