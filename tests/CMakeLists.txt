@@ -3,7 +3,17 @@ file(GLOB_RECURSE SPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/u
 add_executable(unitTests ${SPH_UNIT_TESTS})
 target_link_libraries(unitTests PRIVATE sph GTest::gmock GTest::gtest GTest::gtest_main)
 target_compile_definitions(unitTests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(unitTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/golden ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 gtest_discover_tests(unitTests PROPERTIES ENVIRONMENT "SPH_ETC=${PROJECT_SOURCE_DIR}/etc")
+
+# The golden files (tests/golden/*.yaml) are written only by updateGolden, never by a test:
+#   cmake --build build --target regenerateGolden
+add_executable(updateGolden EXCLUDE_FROM_ALL golden/updateGolden.cpp)
+target_link_libraries(updateGolden PRIVATE sph)
+target_compile_definitions(updateGolden PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(updateGolden PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/golden ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+add_custom_target(regenerateGolden COMMAND ${CMAKE_COMMAND} -E env SPH_ETC=${PROJECT_SOURCE_DIR}/etc $<TARGET_FILE:updateGolden>
+                  DEPENDS updateGolden COMMENT "Writing the golden files of tests/golden/")
 
 # Command-line behaviour of sphGenerate, Allrun and Allclean
 add_test(NAME sphGenerateCommandLine
