@@ -101,40 +101,50 @@ private:
     Real a_, omega_, phase_;
 };
 
+//- The prescribed translations, registered for each dimension
 template <int D>
-std::unique_ptr<BodyMotion<D>> makeTranslation(const Dictionary& motion) {
-    const std::string type = motion.word("type");
-    if (type == "constantVelocity") return std::make_unique<ConstantVelocity<D>>(motion.vector<D>("velocity"));
-    if (type == "surfaceVelocity") {
-        Vec<D> lo = Vec<D>::Constant(-HUGE_VAL), hi = Vec<D>::Constant(HUGE_VAL);
-        if (motion.has("slidingPart")) {
-            const Dictionary part = motion.subDict("slidingPart");
-            lo = part.vector<D>("min"), hi = part.vector<D>("max");
-        }
-        return std::make_unique<SurfaceVelocity<D>>(motion.vector<D>("velocity"), lo, hi);
+struct PrescribedMotions {
+    using S = BodyMotionSelector<D>;
+    using Context = const BodyMotionContext<D>&;
+    PrescribedMotions() {
+        typename S::Register("fixed", [](const Dictionary&, Context) { return std::unique_ptr<BodyMotion<D>>(); });
+        typename S::Register("constantVelocity", [](const Dictionary& motion, Context) -> std::unique_ptr<BodyMotion<D>> {
+            return std::make_unique<ConstantVelocity<D>>(motion.vector<D>("velocity"));
+        });
+        typename S::Register("surfaceVelocity", [](const Dictionary& motion, Context) -> std::unique_ptr<BodyMotion<D>> {
+            Vec<D> lo = Vec<D>::Constant(-HUGE_VAL), hi = Vec<D>::Constant(HUGE_VAL);
+            if (motion.has("slidingPart")) {
+                const Dictionary part = motion.subDict("slidingPart");
+                lo = part.vector<D>("min"), hi = part.vector<D>("max");
+            }
+            return std::make_unique<SurfaceVelocity<D>>(motion.vector<D>("velocity"), lo, hi);
+        });
+        typename S::Register("velocityTable", [](const Dictionary& motion, Context) -> std::unique_ptr<BodyMotion<D>> {
+            const std::vector<Real> t = motion.scalarList("times");
+            const std::vector<Vec<D>> v = motion.vectorList<D>("velocities");
+            if (t.empty()) motion.error("times", "expected at least one time");
+            if (v.size() != t.size())
+                motion.error("velocities", "expected one velocity per time (" + std::to_string(t.size()) + "), found " +
+                                               std::to_string(v.size()));
+            for (std::size_t k = 1; k < t.size(); ++k)
+                if (!(t[k] > t[k - 1])) motion.error("times", "the times must increase (row " + std::to_string(k) + ")");
+            return std::make_unique<VelocityTable<D>>(t, v);
+        });
+        typename S::Register("sinusoidal", [](const Dictionary& motion, Context) -> std::unique_ptr<BodyMotion<D>> {
+            return std::make_unique<Sinusoidal<D>>(motion.vector<D>("amplitude"), motion.scalar("frequency"),
+                                                   motion.scalar("phase") * M_PI / 180);
+        });
     }
-    if (type == "velocityTable") {
-        const std::vector<Real> t = motion.scalarList("times");
-        const std::vector<Vec<D>> v = motion.vectorList<D>("velocities");
-        if (t.empty()) motion.error("times", "expected at least one time");
-        if (v.size() != t.size())
-            motion.error("velocities", "expected one velocity per time (" + std::to_string(t.size()) + "), found " +
-                                           std::to_string(v.size()));
-        for (std::size_t k = 1; k < t.size(); ++k)
-            if (!(t[k] > t[k - 1])) motion.error("times", "the times must increase (row " + std::to_string(k) + ")");
-        return std::make_unique<VelocityTable<D>>(t, v);
-    }
-    if (type == "sinusoidal")
-        return std::make_unique<Sinusoidal<D>>(motion.vector<D>("amplitude"), motion.scalar("frequency"),
-                                               motion.scalar("phase") * M_PI / 180);
-    return nullptr;  // fixed
-}
+};
+const PrescribedMotions<1> prescribed1;
+const PrescribedMotions<2> prescribed2;
+const PrescribedMotions<3> prescribed3;
 
 }  // namespace
 
 template <int D>
-std::unique_ptr<BodyMotion<D>> makeBodyMotion(const Dictionary& motion) {
-    std::unique_ptr<BodyMotion<D>> m = makeTranslation<D>(motion);
+std::unique_ptr<BodyMotion<D>> makeBodyMotion(const Dictionary& motion, const BodyMotionContext<D>& context) {
+    std::unique_ptr<BodyMotion<D>> m = BodyMotionSelector<D>::New(motion, "type", motion, context);
     if (!m || !motion.has("rotation")) return m;
     const Dictionary turn = motion.subDict("rotation");
     if (D == 1) motion.error("rotation", "a 1D body cannot turn");
@@ -155,8 +165,8 @@ std::unique_ptr<BodyMotion<D>> makeBodyMotion(const Dictionary& motion) {
 }
 
 
-template std::unique_ptr<BodyMotion<1>> makeBodyMotion<1>(const Dictionary&);
-template std::unique_ptr<BodyMotion<2>> makeBodyMotion<2>(const Dictionary&);
-template std::unique_ptr<BodyMotion<3>> makeBodyMotion<3>(const Dictionary&);
+template std::unique_ptr<BodyMotion<1>> makeBodyMotion<1>(const Dictionary&, const BodyMotionContext<1>&);
+template std::unique_ptr<BodyMotion<2>> makeBodyMotion<2>(const Dictionary&, const BodyMotionContext<2>&);
+template std::unique_ptr<BodyMotion<3>> makeBodyMotion<3>(const Dictionary&, const BodyMotionContext<3>&);
 
 }  // namespace sph

@@ -20,6 +20,7 @@
 //     V + omega z x r and accelerates at A + alpha z x r - omega^2 r.
 
 #include "bodies/RigidRotation.hpp"
+#include "core/Selector.hpp"
 #include "core/Types.hpp"
 
 #include <memory>
@@ -28,6 +29,7 @@
 namespace sph {
 
 class Dictionary;
+class ParticleSet;
 
 //- Turning of a body about its reference point (2D): rate, its derivative, angle turned
 class AngularMotion {
@@ -84,8 +86,24 @@ private:
     }
 };
 
-//- The motion a constant/bodies `motion` entry describes; nullptr for `fixed`
+//- What a body's motion is made from besides its `motion` entry: the body's particles, gravity,
+//  and the symmetry plane's axis where the case holds half of the body (-1: none). The
+//  prescribed motions need none of it (body nullptr); a free body does (FreeBody.hpp).
 template <int D>
-std::unique_ptr<BodyMotion<D>> makeBodyMotion(const Dictionary& motion);
+struct BodyMotionContext {
+    const ParticleSet* body = nullptr;
+    Vec<D> gravity = Vec<D>::Zero();
+    int halvedAxis = -1;
+};
+
+//- The body motions' run-time selection table (nullptr made: fixed). Each motion registers
+//  its `type` in its own file: the prescribed ones in BodyMotion.cpp, free in FreeBody.cpp.
+template <int D>
+using BodyMotionSelector = Selector<BodyMotion<D>, const Dictionary&, const BodyMotionContext<D>&>;
+
+//- The motion a constant/bodies `motion` entry describes, with its prescribed `rotation`;
+//  nullptr for `fixed`
+template <int D>
+std::unique_ptr<BodyMotion<D>> makeBodyMotion(const Dictionary& motion, const BodyMotionContext<D>& context = {});
 
 }  // namespace sph

@@ -384,4 +384,21 @@ template class FreeBody<1>;
 template class FreeBody<2>;
 template class FreeBody<3>;
 
+namespace {
+//- `free` in the body motions' selection table, for each dimension
+template <int D>
+struct AddFreeBody {
+    AddFreeBody() {
+        typename BodyMotionSelector<D>::Register(
+            "free", [](const Dictionary& motion, const BodyMotionContext<D>& c) -> std::unique_ptr<BodyMotion<D>> {
+                if (!c.body) motion.error("type", "a free body is made by the solver, with its particles");
+                return std::make_unique<FreeBody<D>>(motion, *c.body, c.gravity, c.halvedAxis);
+            });
+    }
+};
+const AddFreeBody<1> free1;
+const AddFreeBody<2> free2;
+const AddFreeBody<3> free3;
+}  // namespace
+
 }  // namespace sph

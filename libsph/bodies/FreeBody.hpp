@@ -33,7 +33,7 @@
 //     Every step appends a row to postProcessing/bodies/<startTime>/<body>.dat.
 
 #include "bodies/BodyMotion.hpp"
-#include "integrators/ArkodeIntegrator.hpp"
+#include "ode/ArkodeIntegrator.hpp"
 #include "io/TableFile.hpp"
 #include "particles/ParticleSet.hpp"
 

@@ -20,34 +20,10 @@
 #include "core/Types.hpp"
 #include "kernels/Kernels.hpp"
 #include "neighbours/CellList.hpp"
+#include "particles/ParticleViews.hpp"
 #include "physics/EquationOfState.hpp"
 
 namespace sph {
-
-template <int D>
-struct FluidArrays {
-    const Real *x, *v, *rho, *p, *m;
-    std::size_t n;
-    const Real* c = nullptr;  // speed of sound per particle (a gas); nullptr: the constant c0
-};
-
-//- Fluid particles with the cell index that finds them (the fluid's mirror image: its own)
-template <int D>
-struct FluidNeighbours {
-    const std::vector<Label>* start;
-    FluidArrays<D> arrays;
-};
-
-template <int D>
-struct SolidArrays {
-    const Real *x, *v;
-    Real *rho, *p;
-    Real* viscousVelocity;  // out: the velocity the viscous terms see (D per particle)
-    std::size_t n;
-    Vec<D> acceleration = Vec<D>::Zero();  // of the solid (moving bodies)
-    const Real* particleAcceleration = nullptr;  // per particle (a turning body), else the above
-    const Real* normal = nullptr;  // into the fluid (D per particle)
-};
 
 template <int D, class Kernel>
 void extrapolateWallPressure(const CellGrid<D>& grid, const std::vector<Label>& fluidStart, const FluidArrays<D>& fluid,

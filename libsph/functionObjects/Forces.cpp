@@ -56,4 +56,6 @@ template class Forces<1>;
 template class Forces<2>;
 template class Forces<3>;
 
+const AddFunctionObject<Forces> added("forces");
+
 }  // namespace sph

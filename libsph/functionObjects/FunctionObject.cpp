@@ -1,9 +1,6 @@
 #include "functionObjects/FunctionObject.hpp"
 
 #include "dictionary/Dictionary.hpp"
-#include "functionObjects/Forces.hpp"
-#include "functionObjects/Probes.hpp"
-#include "functionObjects/SurfacePressure.hpp"
 
 #include "core/Error.hpp"
 
@@ -36,11 +33,7 @@ std::vector<std::unique_ptr<FunctionObject<D>>> makeFunctionObjects(const Case& 
     for (const Dictionary& entry : control.list("functions")) {
         if (!names.insert(entry.word("name")).second)
             entry.error("name", "two function objects are named '" + entry.word("name") + "'");
-        const std::string type = entry.word("type");
-        if (type == "probes") objects.push_back(std::make_unique<Probes<D>>(entry, c, startTimeName, state));
-        if (type == "forces") objects.push_back(std::make_unique<Forces<D>>(entry, c, startTimeName, state));
-        if (type == "surfacePressure")
-            objects.push_back(std::make_unique<SurfacePressure<D>>(entry, c, startTimeName, state));
+        objects.push_back(FunctionObjectSelector<D>::New(entry, "type", entry, c, startTimeName, state));
     }
     return objects;
 }

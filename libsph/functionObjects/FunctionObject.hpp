@@ -3,12 +3,13 @@
 //     Function objects: what a run computes and writes besides the time folders, listed in
 //     system/controlDict `functions:`, each chosen by its `type`. Each writes to
 //     postProcessing/<name>/<startTime>/, so a restarted run opens a new folder instead of
-//     overwriting. Adding one: a class derived from FunctionObject<D> in its own file, and
-//     one line in makeFunctionObject (FunctionObject.cpp).
+//     overwriting. Adding one: a class derived from FunctionObject<D> in its own file that
+//     registers its type name there (AddFunctionObject), and its keys in the schema.
 
 #include "case/Case.hpp"
 #include "bodies/RigidRotation.hpp"
 #include "boundaries/SolidLoads.hpp"
+#include "core/Selector.hpp"
 #include "core/Types.hpp"
 #include "io/TableFile.hpp"
 
@@ -90,6 +91,21 @@ public:
     virtual ~FunctionObject() = default;
     //- Called after every step (and once at the start time)
     virtual void execute(const SimulationState<D>& state) = 0;
+};
+
+//- The function objects' run-time selection table: made from (entry, case, start time's
+//  name, the running simulation)
+template <int D>
+using FunctionObjectSelector =
+    Selector<FunctionObject<D>, const Dictionary&, const Case&, const std::string&, const SimulationState<D>&>;
+
+//- Registers a function object T<D> of each dimension under its type name (in T's own file)
+template <template <int> class T>
+struct AddFunctionObject {
+    explicit AddFunctionObject(const std::string& name) : one(name), two(name), three(name) {}
+    typename FunctionObjectSelector<1>::template Add<T<1>> one;
+    typename FunctionObjectSelector<2>::template Add<T<2>> two;
+    typename FunctionObjectSelector<3>::template Add<T<3>> three;
 };
 
 //- The function objects of system/controlDict

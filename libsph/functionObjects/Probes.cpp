@@ -53,4 +53,6 @@ template class Probes<1>;
 template class Probes<2>;
 template class Probes<3>;
 
+const AddFunctionObject<Probes> added("probes");
+
 }  // namespace sph

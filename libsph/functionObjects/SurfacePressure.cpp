@@ -87,4 +87,6 @@ template class SurfacePressure<1>;
 template class SurfacePressure<2>;
 template class SurfacePressure<3>;
 
+const AddFunctionObject<SurfacePressure> added("surfacePressure");
+
 }  // namespace sph

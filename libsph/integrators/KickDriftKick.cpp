@@ -1,79 +1,81 @@
 // Description
-//     One step of the default integrator, Stormer-Verlet kick-drift-kick with the density
-//     advanced like the position (the order of the step: Simulation.hpp), then what every
-//     step ends with (Simulation::finishStep: damping zone, free bodies' loads, shifting).
+//     The default integrator (sphSchemes integrator: kickDriftKick): Stormer-Verlet
+//     kick-drift-kick with the density advanced like the position, so that the acoustic
+//     (density-velocity) coupling is symplectic:
+//       kick     v += dt/2 a;  drift  x += dt v;  the bodies moved by dt
+//       sort     the fluid into cell order, the mirror images
+//       density  pass 1, drho/dt from the kicked velocity; rho += dt drho/dt;  p = p(rho)
+//       force    pass 2, the walls' pressure then a from the new pressure
+//       kick     v += dt/2 a
+//     then what every step ends with (damping zone, free bodies' loads, shifting, checks).
+//     Evaluating drho/dt and a in one fused pass from the same state would make the
+//     acoustic coupling an explicit Euler step, which grows without bound (a still tank blows
+//     up within 0.3 s): the two passes are the price of stability. A gas's internal energy
+//     is kicked like the velocity, with the energy rate at the kicked velocity.
 
 #include "core/WallClock.hpp"
-#include "solver/Simulation.hpp"
-
-#include <algorithm>
-#include <cmath>
+#include "integrators/Integrator.hpp"
 
 namespace sph {
 
-template <int D>
-void Simulation<D>::step(Real dt) {
-    ParticleSet& fluid = sets_[fluid_];
-    std::size_t n = fluid.size();
-    const Real half = 0.5 * dt;
-    double t0 = wallSeconds();
-    {
-        Real *x = fluid.data("position"), *v = fluid.data("velocity");
-        const Real* a = fluid.data("acceleration");
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-            for (int d = 0; d < D; ++d) {
-                v[i * D + d] += half * a[i * D + d];
-                x[i * D + d] += dt * v[i * D + d];
-            }
-            grid_.wrap(x + i * D);
-            reflectAcrossSymmetryPlane(x + i * D, v + i * D);  // specular reflection
-        }
-        kickEnergy(half);
-    }
-    moveBodies(dt);
-    double t1 = wallSeconds();
-    sortFluid();
-    n = fluid.size();  // less any particle that left the domain (leavingDomain remove)
-    buildMirrors();
-    double t2 = wallSeconds();
-    evaluateDensityRate();
-    if (scheme_.dynamicWalls) {
-        const RatesInput<D> in = ratesInput();
-        for (std::size_t k = 0; k < solids_.size(); ++k) dynamicWalls_(in.fluid, k, dt);
-    }
-    if (scheme_.density == SchemeSettings::Density::continuity) {
-        const Real* drho = fluid.data("densityRate");
-        Real* rho = fluid.data("density");
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) rho[i] += dt * drho[i];
-    } else {
-        std::copy(summedDensity_.begin(), summedDensity_.end(), fluid.field("density").values.begin());
-    }
-    updatePressure();
-    double t3 = wallSeconds();
-    evaluateAcceleration();
-    double t4 = wallSeconds();
-    {
-        Real* v = fluid.data("velocity");
-        const Real* a = fluid.data("acceleration");
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n * D; ++i) v[i] += half * a[i];
-        kickEnergy(half);
-        if (eos_.gas()) {  // the energy rate at the kicked velocity, for the next step's first kick
-            Real* de = fluid.data("energyRate");
-            const Real* deA = fluid.data("energyRateOfAcceleration");
-#pragma omp parallel for schedule(static)
-            for (std::size_t i = 0; i < n; ++i) de[i] += half * deA[i];
-        }
-    }
-    if (eos_.gas()) updatePressure();
-    finishStep(dt);
-    times_.addStep(t0, t1, t2, t3, t4, wallSeconds());
-}
+namespace {
 
-template void Simulation<1>::step(Real);
-template void Simulation<2>::step(Real);
-template void Simulation<3>::step(Real);
+template <int D>
+class KickDriftKick : public Integrator<D> {
+public:
+    KickDriftKick(StepOperations<D>&, const IntegratorSettings&) {}
+
+    Real step(StepOperations<D>& run, Real dt, Real) override {
+        ParticleSet& fluid = run.fluidSet();
+        std::size_t n = fluid.size();
+        const Real half = 0.5 * dt;
+        const double t0 = wallSeconds();
+        {
+            Real *x = fluid.data("position"), *v = fluid.data("velocity");
+            const Real* a = fluid.data("acceleration");
+#pragma omp parallel for schedule(static)
+            for (std::size_t i = 0; i < n; ++i) {
+                for (int d = 0; d < D; ++d) {
+                    v[i * D + d] += half * a[i * D + d];
+                    x[i * D + d] += dt * v[i * D + d];
+                }
+                run.keepInDomain(x + i * D, v + i * D);  // (specular reflection at the symmetry plane)
+            }
+            run.kickEnergy(half);
+        }
+        run.moveBodies(dt);
+        const double t1 = wallSeconds();
+        run.sortFluid();
+        n = fluid.size();  // less any particle that left the domain (leavingDomain remove)
+        const double t2 = wallSeconds();
+        run.evaluateDensityRate();
+        run.advanceDensity(dt);
+        run.updatePressure();
+        const double t3 = wallSeconds();
+        run.evaluateAcceleration();
+        const double t4 = wallSeconds();
+        {
+            Real* v = fluid.data("velocity");
+            const Real* a = fluid.data("acceleration");
+#pragma omp parallel for schedule(static)
+            for (std::size_t i = 0; i < n * D; ++i) v[i] += half * a[i];
+            run.kickEnergy(half);
+            if (run.gas()) {  // the energy rate at the kicked velocity, for the next step's first kick
+                Real* de = fluid.data("energyRate");
+                const Real* deA = fluid.data("energyRateOfAcceleration");
+#pragma omp parallel for schedule(static)
+                for (std::size_t i = 0; i < n; ++i) de[i] += half * deA[i];
+            }
+        }
+        if (run.gas()) run.updatePressure();
+        run.finishStep(dt);
+        run.addPhaseTimes(t0, t1, t2, t3, t4, wallSeconds());
+        return dt;
+    }
+};
+
+const AddIntegrator<KickDriftKick> added("kickDriftKick");
+
+}  // namespace
 
 }  // namespace sph

@@ -184,7 +184,7 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     }
 
     if (control_.nThreads > 0) omp_set_num_threads(control_.nThreads);
-    sortFluid();
+    sortIntoCells();
     updatePressure();  // recomputes the written pressure exactly; a gas's speed of sound
     buildMirrors();
     if (!haveAcceleration) {
@@ -194,19 +194,8 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         if (!scheme_.predictorCorrector) std::swap(unused, fluid.field("densityRate").values);
         evaluateAcceleration();
     }
-    if (scheme_.arkode) {
-        const std::size_t n = fluid.size();
-        std::vector<double> y(n * (2 * D + 1)), tolerance(y.size());
-        std::copy(fluid.data("position"), fluid.data("position") + n * D, y.begin());
-        std::copy(fluid.data("velocity"), fluid.data("velocity") + n * D, y.begin() + n * D);
-        std::copy(fluid.data("density"), fluid.data("density") + n, y.begin() + 2 * n * D);
-        const double rtol = scheme_.arkodeRelativeTolerance;
-        std::fill(tolerance.begin(), tolerance.begin() + n * D, rtol * dx_);
-        std::fill(tolerance.begin() + n * D, tolerance.begin() + 2 * n * D, rtol * eos_.c0);
-        std::fill(tolerance.begin() + 2 * n * D, tolerance.end(), rtol * eos_.rho0);
-        arkode_ = std::make_unique<ArkodeIntegrator>(y.size(), y.data(), tolerance.data(), rtol, time_,
-                                                     [this](double, const double* state, double* rate) { stateRates(state, rate); });
-    }
+    integrator_ = IntegratorSelector<D>::New(Dictionary::read(c.system("sphSchemes"), "sphSchemes"), "integrator", *this,
+                                             {scheme_.arkodeRelativeTolerance, dx_, eos_.c0, eos_.rho0});
     for (std::size_t k = 0; k < solids_.size(); ++k)
         if (FreeBody<D>* body = freeBodies_[k]) {
             if (!sets_[solids_[k]].attributes().count("fluidForce")) updateFreeBodyLoads(k);  // a fresh start; a restart has them
@@ -219,70 +208,26 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
 }
 
 template <int D>
-void Simulation<D>::stateRates(const double* y, double* dydt) {
-    const std::size_t n = sets_[fluid_].size();
-    const double *x = y, *v = y + n * D, *rho = y + 2 * n * D;
-    sortedX_.assign(x, x + n * D);
-    for (std::size_t i = 0; i < n; ++i) grid_.wrap(sortedX_.data() + i * D);
-    const long outside = fluidCells_.build(grid_, sortedX_.data(), n);
+const std::vector<Label>& Simulation<D>::sortPositions(const Real* x, std::size_t n) {
+    const long outside = fluidCells_.build(grid_, x, n);
     if (outside >= 0)
-        fail("blow-up at t = " + std::to_string(time_) + " s: a fluid particle at " +
-             formatPoint<D>(sortedX_.data() + outside * D) + " left the domain (arkode stage)");
-    const auto& order = fluidCells_.order();
-    const Real* mass = sets_[fluid_].data("mass");
-    std::vector<Real> wrapped(sortedX_);
-    sortedV_.resize(n * D), sortedRho_.resize(n), sortedP_.resize(n), sortedM_.resize(n);
-    sortedA_.resize(n * D), sortedDrho_.resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        const std::size_t i = static_cast<std::size_t>(order[k]);
-        for (int d = 0; d < D; ++d) sortedX_[k * D + d] = wrapped[i * D + d], sortedV_[k * D + d] = v[i * D + d];
-        sortedRho_[k] = rho[i];
-        sortedP_[k] = eos_.pressure(rho[i]);
-        sortedM_[k] = mass[i];
-    }
-    const FluidArrays<D> f{sortedX_.data(), sortedV_.data(), sortedRho_.data(), sortedP_.data(), sortedM_.data(), n};
-    RatesInput<D> in = ratesInput(f);
-    prepareDensityGradient(in);
-    if (neighbours_.fluidCount.size() != n) neighbours_.resize(n, neighbours_.capacity);
-    while (true) {
-        densityRate_(in, sortedDrho_.data(), neighbours_, nullptr);  // (arkode: no shifting)
-        if (!neighbours_.overflow) break;
-        neighbours_.resize(n, neighbours_.capacity * 3 / 2 + 1);
-    }
-    for (std::size_t k = 0; k < solids_.size(); ++k) wallPressure_(f, k);
-    acceleration_(in, neighbours_, sortedA_.data(), nullptr);
-    std::copy(v, v + n * D, dydt);
-    for (std::size_t k = 0; k < n; ++k) {
-        const std::size_t i = static_cast<std::size_t>(order[k]);
-        for (int d = 0; d < D; ++d) dydt[n * D + i * D + d] = sortedA_[k * D + d];
-        dydt[2 * n * D + i] = sortedDrho_[k];
-    }
+        fail("blow-up at t = " + std::to_string(time_) + " s: a fluid particle at " + formatPoint<D>(x + outside * D) +
+             " left the domain");
+    return fluidCells_.order();
 }
 
 template <int D>
-Real Simulation<D>::arkodeStep(Real tStop) {
-    ParticleSet& fluid = sets_[fluid_];
-    const std::size_t n = fluid.size();
-    const Real before = time_;
-    time_ = arkode_->step(tStop, stableTimeStep());
-    const double* y = arkode_->state();
-    std::copy(y, y + n * D, fluid.data("position"));
-    for (std::size_t i = 0; i < n; ++i) grid_.wrap(fluid.data("position") + i * D);
-    std::copy(y + n * D, y + 2 * n * D, fluid.data("velocity"));
-    std::copy(y + 2 * n * D, y + 2 * n * D + n, fluid.data("density"));
-    updatePressure();
-    // for output, the rates of the last stage, back in the stored order
-    const auto& order = fluidCells_.order();
-    for (std::size_t k = 0; k < n; ++k) {
-        const std::size_t i = static_cast<std::size_t>(order[k]);
-        for (int d = 0; d < D; ++d) fluid.data("acceleration")[i * D + d] = sortedA_[k * D + d];
-        fluid.data("densityRate")[i] = sortedDrho_[k];
+void Simulation<D>::ratesOf(const FluidArrays<D>& f, Real* densityRate, Real* acceleration) {
+    RatesInput<D> in = ratesInput(f);
+    prepareDensityGradient(in);
+    if (neighbours_.fluidCount.size() != f.n) neighbours_.resize(f.n, neighbours_.capacity);
+    while (true) {
+        densityRate_(in, densityRate, neighbours_, nullptr);  // (arkode: no shifting)
+        if (!neighbours_.overflow) break;
+        neighbours_.resize(f.n, neighbours_.capacity * 3 / 2 + 1);
     }
-    // cells of the new positions, for the function objects (through order())
-    if (fluidCells_.build(grid_, fluid.data("position"), n) >= 0) fail("blow-up: a fluid particle left the domain");
-    ++step_;
-    checkState();
-    return time_ - before;
+    for (std::size_t k = 0; k < solids_.size(); ++k) wallPressure_(f, k);
+    acceleration_(in, neighbours_, acceleration, nullptr);
 }
 
 template <int D>
@@ -305,7 +250,8 @@ std::vector<std::string> Simulation<D>::solidNames() const {
 
 template <int D>
 SolidLoads<D> Simulation<D>::solidLoads(const std::string& set) const {
-    if (arkode_) fail("the forces function object needs the kickDriftKick integrator (the fluid in cell order)");
+    if (integrator_->keepsStoredOrder())
+        fail("the forces function object needs the fluid in cell order (the kickDriftKick or predictorCorrector integrator)");
 
     for (std::size_t k = 0; k < solids_.size(); ++k)
         if (sets_[solids_[k]].name() == set) return solidLoads_(k, referencePoint(set));
@@ -325,7 +271,7 @@ void Simulation<D>::forFluidNear(const Vec<D>& x, F&& f) const {
     if (cell < 0) return;
     const Real* px = sets_[fluid_].data("position");
     // with arkode the fluid keeps its order and the cells index it through order()
-    const Label* order = arkode_ ? fluidCells_.order().data() : nullptr;
+    const Label* order = integrator_->keepsStoredOrder() ? fluidCells_.order().data() : nullptr;
     forNeighbourRanges<D>(grid_, fluidCells_.start(), cell, [&](Label begin, Label end) {
         for (Label k = begin; k < end; ++k) {
             const Label j = order ? order[k] : k;
@@ -426,7 +372,7 @@ void Simulation<D>::printHeader(const std::string& startName) const {
 }
 
 template <int D>
-void Simulation<D>::sortFluid() {
+void Simulation<D>::sortIntoCells() {
     ParticleSet& fluid = sets_[fluid_];
     long outside = fluidCells_.build(grid_, fluid.data("position"), fluid.size());
     if (outside >= 0 && control_.removeLeaving) {
@@ -630,6 +576,24 @@ void Simulation<D>::evaluateDensityRate() {
         }
         if (!neighbours_.overflow) break;
         neighbours_.resize(n, neighbours_.capacity * 3 / 2 + 1);
+    }
+}
+
+template <int D>
+void Simulation<D>::advanceDensity(Real dt) {
+    ParticleSet& fluid = sets_[fluid_];
+    if (scheme_.dynamicWalls) {
+        const RatesInput<D> in = ratesInput();
+        for (std::size_t k = 0; k < solids_.size(); ++k) dynamicWalls_(in.fluid, k, dt);
+    }
+    if (scheme_.density == SchemeSettings::Density::continuity) {
+        const Real* drho = fluid.data("densityRate");
+        Real* rho = fluid.data("density");
+        const std::size_t n = fluid.size();
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) rho[i] += dt * drho[i];
+    } else {
+        std::copy(summedDensity_.begin(), summedDensity_.end(), fluid.field("density").values.begin());
     }
 }
 
@@ -872,14 +836,8 @@ int Simulation<D>::run() {
         } else if (time_ + 1.5 * dt > nextWrite) {
             dt = 0.5 * (nextWrite - time_);
         }
-        if (arkode_) {
-            dt = arkodeStep(nextWrite);
-            writeNow = time_ >= nextWrite * (1 - 1e-12);
-        } else if (scheme_.predictorCorrector) {
-            stepPredictorCorrector(dt);
-        } else {
-            step(dt);
-        }
+        dt = integrator_->step(*this, dt, nextWrite);
+        if (integrator_->adaptive()) writeNow = time_ >= nextWrite * (1 - 1e-12);
         if (writeNow) time_ = nextWrite;
         for (auto& f : functions_) f->execute(*this);
         const bool done = time_ >= end * (1 - 1e-12);

@@ -2,37 +2,27 @@
 // Description
 //     A weakly compressible SPH run of a case: reads the start time folder, then steps the
 //     fluid with the scheme of system/sphSchemes until endTime, writing time folders every
-//     writeInterval. One step is Stormer-Verlet (kick-drift-kick) with the density treated
-//     like the position, so that the acoustic (density-velocity) coupling is symplectic:
-//       kick     v += dt/2 a                                           (fluid)
-//       drift    x += dt v
-//       sort     linked cells by counting sort; the fluid is permuted into cell order
-//       density  drho/dt from the kicked velocity (pass 1);  rho += dt drho/dt;  p = p(rho)
-//       walls    pressure of wall and body particles extrapolated from the fluid (Adami)
-//       force    a from the new pressure (pass 2)
-//       kick     v += dt/2 a
+//     writeInterval. The step itself is the integrator's (integrators/Integrator.hpp: one
+//     class per integrator, chosen by sphSchemes `integrator`), composed from the operations
+//     this class provides (StepOperations): the sort, the two neighbour passes (bound once to
+//     the scheme's kernel and variants, SchemeBinding.cpp), the bodies, and what every step
+//     ends with:
 //       damp     the absorbing layer along the walls, when on (boundaries/DampingZone.hpp)
+//       loads    the fluid's force on the free bodies, for the next step
 //       shift    particle shifting, when on (physics/ParticleShifting.hpp)
 //       checks   finite state, density and speed within limits, particles in the domain
-//       dt       min of the acoustic and force conditions, clipped to write times
-//     The predictorCorrector integrator (Monaghan 1989) instead: half a step with the rates of
-//     the last evaluation, x, v, rho += dt/2 (v, a, drho/dt); the rates there (the same two
-//     passes); then from the start state phi_h = phi + dt/2 rate_h and phi += 2 (phi_h - phi),
-//     i.e. x += dt v_h, v += dt a_h, rho += dt drho_h; bodies move in two half steps.
-//     Evaluating drho/dt and a in one fused pass from the same state would make the acoustic
-//     coupling an explicit Euler step, which grows without bound (a still tank blows up
-//     within 0.3 s): the two passes are the price of stability.
+//     and the run picks dt = min of the acoustic and force conditions, clipped to write times.
 //     The fluid's acceleration is part of the written state, so a run restarted from a
 //     written time continues exactly as the uninterrupted run.
 //     Files: Simulation.cpp (set-up, passes, checks, the run loop), SimulationBodies.cpp
-//     (moving and free bodies), integrators/KickDriftKick.cpp, PredictorCorrector.cpp.
+//     (moving and free bodies), SchemeBinding.cpp (the passes bound).
 
 #include "bodies/BodyMotion.hpp"
-#include "boundaries/DampingZone.hpp"
 #include "bodies/FreeBody.hpp"
+#include "boundaries/DampingZone.hpp"
 #include "case/Case.hpp"
 #include "functionObjects/FunctionObject.hpp"
-#include "integrators/ArkodeIntegrator.hpp"
+#include "integrators/Integrator.hpp"
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 #include "physics/EquationOfState.hpp"
@@ -45,7 +35,7 @@
 namespace sph {
 
 template <int D>
-class Simulation : public SimulationState<D> {
+class Simulation : public SimulationState<D>, private StepOperations<D> {
 public:
     //- Set up the run; log: print the run's header
     explicit Simulation(const Case& c, bool log = true);
@@ -53,9 +43,9 @@ public:
     //- Run to endTime; returns the exit status (0, or 128 + signal when interrupted)
     int run();
 
-    //- Advance one step of size dt (public for tests)
-    void step(Real dt);
-    Real stableTimeStep() const;
+    //- Advance one step of size dt with the integrator (public for tests and benchmarks)
+    void step(Real dt) { integrator_->step(*this, dt, time_ + dt); }
+    Real stableTimeStep() const override;
     double time() const override { return time_; }
     Real interpolate(const std::string& field, int component, const Vec<D>& x) const override;
     int components(const std::string& field, const std::string& where) const override;
@@ -73,34 +63,53 @@ public:
     const std::vector<ParticleSet>& sets() const { return sets_; }
 
 private:
+    // the operations integrators compose their steps from (integrators/Integrator.hpp)
+    ParticleSet& fluidSet() override { return sets_[fluid_]; }
+    double now() const override { return time_; }
+    void setNow(double t) override { time_ = t; }
+    bool keepInDomain(Real* x, Real* v) const override {
+        grid_.wrap(x);
+        return reflectAcrossSymmetryPlane(x, v);
+    }
+    void sortFluid() override {
+        sortIntoCells();
+        buildMirrors();
+    }
+    void advanceDensity(Real dt) override;
+    bool gas() const override { return eos_.gas(); }
+    void addPhaseTimes(double t0, double t1, double t2, double t3, double t4, double end) override {
+        times_.addStep(t0, t1, t2, t3, t4, end);
+    }
+    const std::vector<Label>& sortPositions(const Real* x, std::size_t n) override;
+    void ratesOf(const FluidArrays<D>& fluid, Real* densityRate, Real* acceleration) override;
+    Real pressureOf(Real rho) const override { return eos_.pressure(rho); }
+    void endAdaptiveStep() override {
+        ++step_;
+        checkState();
+    }
+
     void bindScheme();  // SchemeBinding.cpp
     SolidArrays<D> solidArrays(std::size_t solid);
-    void sortFluid();
+    //- The fluid into cell order (the cell list rebuilt; leaving particles removed or a stop)
+    void sortIntoCells();
     //- leavingDomain remove: drop the fluid particles outside the domain, counted in the
     //  fluid's attributes removedParticles, removedMass and removedMomentum (at removal)
     void removeLeavingParticles();
     RatesInput<D> ratesInput();
     RatesInput<D> ratesInput(const FluidArrays<D>& fluid);
-    //- dy/dt for the arkode integrator, y = (x, v, rho) of the fluid in its stored order
-    void stateRates(const double* y, double* dydt);
-    //- One arkode step, no further than tStop; returns its size
-    Real arkodeStep(Real tStop);
-    void evaluateAcceleration();
+    void evaluateAcceleration() override;
     //- p = p(rho) of the fluid; a liquid's density first held at the cavitation floor,
     //  rho >= rho(minimumPressure), so every density update (continuity, shift, damping,
     //  either integrator) meets it here
-    void updatePressure();
+    void updatePressure() override;
     //- A gas: e += dt r(v + dt/2 a), with r the energy rate at the current velocity
     //  ("energyRate") and r(a) ("energyRateOfAcceleration"), dt the kick's length
-    void kickEnergy(Real dt);
+    void kickEnergy(Real dt) override;
     //- Particle shifting at the end of a step of size dt (physics/ParticleShifting.hpp)
     void shiftParticles(Real dt);
-    //- A step of the predictorCorrector integrator
-    void stepPredictorCorrector(Real dt);
-    std::vector<Real> startX_, startV_, startRho_;  // the step's start state (predictorCorrector)
     //- What every step ends with, after the fluid's state is updated: the damping zone, the
     //  free bodies' loads for the next step, particle shifting, the clock and the checks
-    void finishStep(Real dt);
+    void finishStep(Real dt) override;
     //- A fluid particle at x that drifted across the symmetry plane is reflected back (its
     //  velocity v too, where given); returns whether it was
     bool reflectAcrossSymmetryPlane(Real* x, Real* v = nullptr) const {
@@ -110,7 +119,7 @@ private:
         return true;
     }
     //- f (components per particle) into the order of the fluid's last sort
-    void permuteLikeFluid(std::vector<Real>& f, int components);
+    void permuteLikeFluid(std::vector<Real>& f, int components) override;
     std::vector<Real> permuteScratch_;
     std::vector<Real> shearRate_;  // eps per fluid particle (stress viscosity)
     //- The damping zone's walls: from the fluid set's attributes, or the water's box now
@@ -182,7 +191,7 @@ private:
     void setBodyVelocity(std::size_t k, Real t);
     //- Warn when a pressure wave from a moving body can come back from a wall before endTime
     void warnOfReflections(const std::array<bool, D>& periodic, bool log) const;
-    void moveBodies(Real dt);
+    void moveBodies(Real dt) override;
     std::function<void(const RatesInput<D>&, Real*, NeighbourList<D>&, const ShiftSums<D>*)> densityRate_;
     std::function<void(const RatesInput<D>&, bool, Real*, NeighbourList<D>&, const ShiftSums<D>*)> densitySum_;
     std::vector<Real> summedDensity_;
@@ -190,8 +199,7 @@ private:
     std::vector<Real> renormalisedGradient_;  // antuono diffusion
     //- The renormalised density gradient, when the diffusion needs it
     void prepareDensityGradient(RatesInput<D>& in);
-    std::unique_ptr<ArkodeIntegrator> arkode_;
-    std::vector<Real> sortedX_, sortedV_, sortedRho_, sortedP_, sortedM_, sortedA_, sortedDrho_;
+    std::unique_ptr<Integrator<D>> integrator_;
     std::function<void(const RatesInput<D>&, const NeighbourList<D>&, Real*, Real*)> acceleration_;
     std::vector<Real> soundSpeed_;  // a gas's speed of sound per fluid particle
     std::vector<Real> wallNormal_, wallNormalVelocity_;  // q n and v . n of each fluid particle (RatesInput)
@@ -212,7 +220,7 @@ private:
     NeighbourList<D> neighbours_;
     std::function<Real(Real)> kernelW_;
     std::vector<std::unique_ptr<FunctionObject<D>>> functions_;
-    void evaluateDensityRate();
+    void evaluateDensityRate() override;
     std::function<void(const FluidArrays<D>&, std::size_t solid)> wallPressure_;
     std::function<void(const FluidArrays<D>&, std::size_t solid, Real dt)> dynamicWalls_;
     ArtificialViscosity artificial_;

@@ -40,16 +40,10 @@ void Simulation<D>::readBodyMotions(const Case& c) {
                                    " (bodies are made by sphGenerate from the bodies of system/sphGenerateDict)");
         }
         const Dictionary motion = body.subDict("motion");
-        if (motion.word("type") == "free") {
-            if (scheme_.predictorCorrector)
-                motion.error("type", "free bodies need the kickDriftKick integrator (system/sphSchemes integrator)");
-
-            auto free = std::make_unique<FreeBody<D>>(motion, sets_[solids_[k]], gravity_, halvedAxis(sets_[solids_[k]]));
-            freeBodies_[k] = free.get();
-            motions_[k] = std::move(free);
-        } else {
-            motions_[k] = makeBodyMotion<D>(motion);
-        }
+        motions_[k] = makeBodyMotion<D>(motion, {&sets_[solids_[k]], gravity_, halvedAxis(sets_[solids_[k]])});
+        freeBodies_[k] = dynamic_cast<FreeBody<D>*>(motions_[k].get());
+        if (freeBodies_[k] && scheme_.predictorCorrector)
+            motion.error("type", "free bodies need the kickDriftKick integrator (system/sphSchemes integrator)");
         if (motions_[k] && scheme_.arkode) motion.error("type", "moving bodies need the kickDriftKick integrator");
         if (motions_[k] && motions_[k]->turns()) {
             auto& attributes = sets_[solids_[k]].attributes();

@@ -1,4 +1,4 @@
-#include "integrators/ArkodeIntegrator.hpp"
+#include "ode/ArkodeIntegrator.hpp"
 
 #include "core/Error.hpp"
 
