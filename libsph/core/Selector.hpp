@@ -49,6 +49,13 @@ public:
         }
         return found->second(std::forward<Args>(args)...);
     }
+    //- The registered type of that name, made from args (name one that has(), or it is an
+    //  error naming no dictionary)
+    static std::unique_ptr<Base> make(const std::string& type, Args... args) {
+        const auto found = table().find(type);
+        if (found == table().end()) fail("no type '" + type + "' registered; did you mean '" + closestMatch(type, names()) + "'?");
+        return found->second(std::forward<Args>(args)...);
+    }
     static bool has(const std::string& type) { return table().count(type) != 0; }
     //- The registered names, sorted
     static std::vector<std::string> names() {

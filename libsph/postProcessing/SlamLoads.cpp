@@ -8,7 +8,7 @@
 #include "geometry/Polygon.hpp"
 #include "postProcessing/EntryKinematics.hpp"
 #include "postProcessing/FunctionObjectData.hpp"
-#include "postProcessing/SlammingTheory.hpp"
+#include "postProcessing/SlammingReference.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,14 +37,6 @@ Stats stats(const std::vector<Real>& v) {
     s.sd = std::sqrt(s.sd / v.size());
     return s;
 }
-
-// One line of the summary: a simulated figure against a reference
-struct Comparison {
-    std::string quantity;
-    Real value;
-    std::string reference;
-    Real referenceValue;
-};
 
 std::ofstream openOutput(const std::filesystem::path& file) {
     std::ofstream out(file);
@@ -81,15 +73,9 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
                       body->shape->bounds().max.x() > spec.symmetry->position;
     const Real factor = half ? 2 : 1;
 
-    // the shape's theory
+    // what the shape's loads are compared with (SlammingReference.hpp)
     const std::string type = body->shape->type;
-    Real beta = 0, diameter = 0;
-    if (type == "wedge") {
-        const auto& v = dynamic_cast<const Polygon&>(*body->shape).vertices();
-        beta = std::atan2(v[1].y() - v[0].y(), v[1].x() - v[0].x());
-    } else if (type == "circle") {
-        diameter = body->shape->featureSize();
-    }
+    const std::unique_ptr<SlammingReference> reference = slammingReferenceFor(*body->shape);
 
     const auto ranges = parseTimeRanges(options.timeRanges);
     auto inRanges = [&](Real t) { return ranges.empty() || inTimeRanges(ranges, t); };
@@ -146,40 +132,19 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
     std::vector<Real> coefficient, windowed, empiricalWindowed, wagnerForce, vonKarmanForce;
     {
         std::ofstream out = openOutput(folder / "force.csv");
-        if (type == "wedge") {
-            out << "# force on the whole wedge against its motion [N/m]; C_F = F / (rho V^2 zeta) (V tau at constant V)\n"
-                << "time,tau,F,C_F,F_wagner,F_vonKarman" << (constant && slamming::zhaoFaltinsen(beta) ? ",F_zhaoFaltinsen" : "")
-                << "\n";
-        } else if (type == "circle") {
-            out << "# force on the whole cylinder against its motion [N/m]; Cs = F / (0.5 rho D V^2), depth zeta = V tau at constant V\n"
-                << "time,tau,F,Cs,Cs_vonKarman,Cs_wagner,Cs_campbellWeynberg\n";
-        } else {
-            out << "# force on the whole body against its motion [N/m]\ntime,tau,F\n";
-        }
+        out << reference->forceHeader(constant) << "\n";
         for (std::size_t k = 0; k < time.size(); ++k) {
             const Real tau = time[k] - t0, Vk = entry.speed(time[k]), depth = entry.depth(time[k]),
                        dVdt = entry.acceleration(time[k]);
+            const SlammingReference::ForceSample sample = reference->sample(force[k], rho, Vk, dVdt, depth, constant);
             out << time[k] << "," << tau << "," << force[k];
-            if (type == "wedge") {
-                const Real scale = rho * Vk * Vk * depth;
-                coefficient.push_back(force[k] / scale);
-                wagnerForce.push_back(slamming::wedgeForce(slamming::wagnerWedgeCF(beta), rho, Vk, dVdt, depth));
-                vonKarmanForce.push_back(slamming::wedgeForce(slamming::vonKarmanWedgeCF(beta), rho, Vk, dVdt, depth));
-                out << "," << coefficient.back() << "," << wagnerForce.back() << "," << vonKarmanForce.back();
-                if (constant)
-                    if (const auto zf = slamming::zhaoFaltinsen(beta)) out << "," << zf->CF * scale;
-            } else if (type == "circle") {
-                const Real q = 0.5 * rho * diameter * Vk * Vk;
-                coefficient.push_back(force[k] / q);
-                vonKarmanForce.push_back(slamming::cylinderForce(slamming::vonKarmanCylinderCs(), rho, diameter, Vk, dVdt, depth));
-                wagnerForce.push_back(slamming::cylinderForce(slamming::wagnerCylinderCs(), rho, diameter, Vk, dVdt, depth));
-                out << "," << coefficient.back() << "," << vonKarmanForce.back() / q << "," << wagnerForce.back() / q
-                    << "," << slamming::campbellWeynbergCs(depth / diameter);
-            }
+            for (const Real x : sample.columns) out << "," << x;
             out << "\n";
+            if (!std::isnan(sample.coefficient)) coefficient.push_back(sample.coefficient);
+            if (!std::isnan(sample.wagner)) wagnerForce.push_back(sample.wagner), vonKarmanForce.push_back(sample.vonKarman);
             if (!coefficient.empty() && inWindow(time[k])) {
                 windowed.push_back(coefficient.back());
-                if (type == "circle") empiricalWindowed.push_back(slamming::campbellWeynbergCs(depth / diameter));
+                if (!std::isnan(sample.empirical)) empiricalWindowed.push_back(sample.empirical);
             }
         }
     }
@@ -294,8 +259,8 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
         }
         if (!std::isnan(cpMax)) {
             sPeak = (peakBin + 0.5) * bin;
-            // height of the peak: the sensors' mean height over V tau in that bin (wedge: s tan beta - 1)
-            if (type == "wedge") zPeak = sPeak * std::tan(beta) - 1;
+            // height of the peak over V tau: the shape's surface at that bin's s, where it says
+            zPeak = reference->surfaceHeight(sPeak);
         }
     }
 
@@ -317,21 +282,13 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
             add("impulse [N s/m]", impulse, "von Karman 1929 momentum with V(t)", impulseOf(vonKarmanForce));
             add("impulse [N s/m]", impulse, "Wagner 1932 momentum with V(t)", impulseOf(wagnerForce));
         }
-    } else if (type == "wedge") {
-        add("C_F (window mean)", cf.mean, "Wagner 1932", slamming::wagnerWedgeCF(beta));
-        add("C_F (window mean)", cf.mean, "von Karman 1929", slamming::vonKarmanWedgeCF(beta));
-        if (!std::isnan(cpMax)) add("Cp_max (window-mean profile)", cpMax, "Wagner 1932", slamming::wagnerWedgeCpMax(beta));
-        if (!std::isnan(zPeak)) add("z_max/(V tau) (window-mean profile)", zPeak, "Wagner 1932", slamming::wagnerWedgeZMax());
-        if (const auto zf = slamming::zhaoFaltinsen(beta)) {
-            add("C_F (window mean)", cf.mean, "Zhao & Faltinsen 1993", zf->CF);
-            if (!std::isnan(cpMax)) add("Cp_max (window-mean profile)", cpMax, "Zhao & Faltinsen 1993", zf->CpMax);
-            if (!std::isnan(zPeak)) add("z_max/(V tau) (window-mean profile)", zPeak, "Zhao & Faltinsen 1993", zf->zMax);
-            if (sprayStats.n) add("z_max/(V tau) (spray root per sample; window mean)", sprayStats.mean, "Zhao & Faltinsen 1993", zf->zMax);
-        }
-    } else if (type == "circle") {
-        add("Cs (window mean)", cf.mean, "von Karman 1929", slamming::vonKarmanCylinderCs());
-        add("Cs (window mean)", cf.mean, "Wagner 1932", slamming::wagnerCylinderCs());
-        add("Cs (window mean)", cf.mean, "Campbell & Weynberg 1980 (window mean)", stats(empiricalWindowed).mean);
+    } else {
+        SlammingReference::Figures figures;
+        figures.coefficientMean = cf.mean;
+        figures.cpMax = cpMax, figures.zPeak = zPeak;
+        figures.sprayCount = sprayStats.n, figures.sprayMean = sprayStats.mean;
+        figures.empiricalMean = stats(empiricalWindowed).mean;
+        for (const Comparison& c : reference->compare(figures)) summary.push_back(c);
     }
     {
         std::ofstream out = openOutput(folder / "summary.csv");
@@ -343,9 +300,7 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
     std::ostringstream text;
     char line[512];
     std::snprintf(line, sizeof line, "sphSlamLoads: body '%s' (%s%s), %s, V = %g m/s%s, rho = %g kg/m^3, first contact t0 = %g s%s\n",
-                  bodyName.c_str(), type.c_str(),
-                  type == "wedge" ? (", deadrise " + std::to_string(beta * 180 / M_PI).substr(0, 6) + " deg").c_str()
-                                  : type == "circle" ? (", D = " + std::to_string(diameter) + " m").c_str() : "",
+                  bodyName.c_str(), type.c_str(), reference->describe().c_str(),
                   entry.motionType().c_str(), V, constant ? "" : " at first contact", rho, t0,
                   half ? "; half domain: forces doubled for the whole body" : "");
     text << line;
@@ -364,8 +319,7 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
     text << line;
     if (!coefficient.empty()) {
         std::snprintf(line, sizeof line, "%s over the window: mean %.4g, standard deviation %.3g (%zu samples)\n",
-                      type == "wedge" ? (constant ? "C_F = F/(rho V^3 tau)" : "C_F = F/(rho V^2 zeta)")
-                                      : "Cs = F/(0.5 rho D V^2)", cf.mean, cf.sd, cf.n);
+                      reference->coefficientLabel(constant).c_str(), cf.mean, cf.sd, cf.n);
         text << line;
     }
     if (sensorCount) {

@@ -14,6 +14,8 @@
 //                    bins of 0.05, dry sensors counting as Cp = 0; its peak is Cp_max and the
 //                    peak's height above the calm surface over V tau is z_max / (V tau);
 //                    per sample, the spray root is the wetted sensor of highest pressure
+//     What each shape is compared with is its SlammingReference (SlammingReference.hpp;
+//     WedgeReference.cpp, CircleReference.cpp); a shape without one is reported plainly.
 //     Writes summary.txt, summary.csv, force.csv, profileMean.csv, profiles.csv,
 //     sprayRoot.csv, sensors.csv to postProcessing/sphSlamLoads/<body>/.
 

@@ -1,0 +1,75 @@
+// The slamming references of sphSlamLoads by body shape: the registered shapes, and each
+// one's coefficient, theories and comparisons against SlammingTheory's formulas.
+
+#include "geometry/Box.hpp"
+#include "geometry/Circle.hpp"
+#include "geometry/Polygon.hpp"
+#include "postProcessing/SlammingReference.hpp"
+#include "postProcessing/SlammingTheory.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace sph;
+
+namespace {
+
+//- A wedge of deadrise beta (degrees), keel at the origin, half-breadth 1
+Polygon wedge(Real beta) {
+    const Real t = std::tan(beta * M_PI / 180);
+    Polygon p({Vec<2>(0, 0), Vec<2>(1, t), Vec<2>(-1, t)});
+    p.type = "wedge";
+    return p;
+}
+
+}  // namespace
+
+TEST(slammingReference, theWedgeAndTheCircleHaveReferences) {
+    EXPECT_EQ(SlammingReferenceSelector::names(), (std::vector<std::string>{"circle", "wedge"}));
+}
+
+TEST(slammingReference, wedgeCoefficientTheoriesAndSurfaceHeight) {
+    const Polygon shape = wedge(30);
+    const auto r = slammingReferenceFor(shape);
+    const Real rho = 1000, V = 5, depth = 0.02, F = 1.2e4, beta = M_PI / 6;
+    const auto s = r->sample(F, rho, V, 0, depth, true);
+    EXPECT_NEAR(s.coefficient, F / (rho * V * V * depth), 1e-12);
+    EXPECT_NEAR(s.wagner, slamming::wagnerWedgeCF(beta) * rho * V * V * depth, 1e-9);
+    EXPECT_NEAR(s.vonKarman, slamming::vonKarmanWedgeCF(beta) * rho * V * V * depth, 1e-9);
+    ASSERT_EQ(s.columns.size(), 4u);  // C_F, Wagner, von Karman and, at 30 degrees, Zhao & Faltinsen's force
+    EXPECT_NEAR(s.columns[3], 14.139 * rho * V * V * depth, 1e-9);
+    EXPECT_EQ(r->sample(F, rho, V, 0, depth, false).columns.size(), 3u);  // no similarity solution at varying speed
+    EXPECT_NEAR(r->surfaceHeight(2), 2 * std::tan(beta) - 1, 1e-12);
+    EXPECT_EQ(r->describe(), ", deadrise 30.000 deg");
+    SlammingReference::Figures f;
+    f.coefficientMean = 14, f.cpMax = 7, f.zPeak = 0.4, f.sprayCount = 3, f.sprayMean = 0.45;
+    const auto c = r->compare(f);
+    ASSERT_EQ(c.size(), 8u);
+    EXPECT_EQ(c[4].reference, "Zhao & Faltinsen 1993");
+    EXPECT_NEAR(c[4].referenceValue, 14.139, 1e-12);
+    EXPECT_EQ(wedge(20).type, "wedge");
+    EXPECT_EQ(slammingReferenceFor(wedge(20))->compare(f).size(), 4u);  // Wagner and von Karman only
+}
+
+TEST(slammingReference, circleCoefficientAgainstTheEmpiricalCurveAtTheDepth) {
+    Circle<2> shape(Vec<2>(0, 1), 0.25);
+    shape.type = "circle";
+    const auto r = slammingReferenceFor(shape);
+    const Real rho = 1000, V = 5, D = 0.5, depth = 0.05, F = 4e4;
+    const auto s = r->sample(F, rho, V, 0, depth, true);
+    EXPECT_NEAR(s.coefficient, F / (0.5 * rho * D * V * V), 1e-12);
+    EXPECT_NEAR(s.empirical, slamming::campbellWeynbergCs(depth / D), 1e-12);
+    EXPECT_NEAR(s.columns[1], M_PI, 1e-12);  // von Karman's Cs
+    EXPECT_NEAR(s.columns[2], 2 * M_PI, 1e-12);  // Wagner's
+    EXPECT_TRUE(std::isnan(r->surfaceHeight(1)));
+}
+
+TEST(slammingReference, aShapeWithoutTheoryIsReportedWithoutCoefficients) {
+    Box<2> shape(Vec<2>(0, 0), Vec<2>(1, 1));
+    shape.type = "box";
+    const auto r = slammingReferenceFor(shape);
+    const auto s = r->sample(1, 1000, 5, 0, 0.1, true);
+    EXPECT_TRUE(std::isnan(s.coefficient));
+    EXPECT_TRUE(s.columns.empty());
+    EXPECT_TRUE(r->compare({}).empty());
+    EXPECT_EQ(r->coefficientLabel(true), "");
+}
