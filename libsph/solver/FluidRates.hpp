@@ -437,7 +437,7 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
 //  the factors exactly those of computeAcceleration on the same input (fluidPairFactor; fluid
 //  pairs: a gas runs without walls). The energy rate is linear in w, so the kicks can take
 //  it at the mid-kick velocity v + dt/4 a: r(v) + dt/4 r(a), which makes each kick conserve
-//  kinetic + internal energy to round-off (Simulation::step).
+//  kinetic + internal energy to round-off (integrators/KickDriftKick.cpp).
 template <int D, class Kernel, PressureGradientForm PG, ViscosityType VT>
 void computeEnergyRateOf(const RatesInput<D>& in, const NeighbourList<D>& list, const Real* w, Real* out) {
     const FluidArrays<D>& f = in.fluid;
