@@ -105,8 +105,11 @@ if(SPH_TEST_SANITIZE)
                        PROPERTIES LABELS sanitize ENVIRONMENT "SPH_ETC=${PROJECT_SOURCE_DIR}/etc")
 endif()
 
-# sphSolve on coarse versions of the tutorials (tests/regression/solverRegression.py)
-foreach(case hydrostatic hydrostaticDynamicWalls damBreak damBreakConvergence restart interrupt blowUp staleResults killDuringWrite leavingDomain wallJet damBreakImpact poiseuille poiseuilleStress arkode predictorCorrector hydrostatic3D gasEnergy buoyancy movingBody symmetryPlane freeBody freeBody3D dampingZone wedgeEntry wedgeDrop shockTube lidDrivenCavity shearCavity)
+# sphSolve on coarse versions of the tutorials (tests/regression/solverRegression.py), the
+# cases listed in tests/regression/cases.txt (which the script checks against its own)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/regression/cases.txt SPH_REGRESSION_CASES REGEX "^[A-Za-z]")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regression/cases.txt)
+foreach(case ${SPH_REGRESSION_CASES})
   add_test(NAME solver_${case}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/solverRegression.py
                    ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${case})

@@ -46,6 +46,8 @@
                particle shifting, 19% without); the spray root z_max/(Vt) within 15% of
                0.4243 (0.371 at this spacing); C_F measured 15.12 (14.87 before the loads included the fluid's mirror image; the 1.6 m tank without
                damping: 14.71); no reflection warning (the damping zone absorbs the waves)
+  wedgeEntryWithoutContact  the same with the walls' contact off (wallBoundary impact none):
+               the same figures but the count of particles inside the wedge
   shockTube    the shockTube tutorial (Liu & Liu's set-up) against the exact Riemann solution
                at t = 0.2 s: L1 errors over -0.4 <= x <= 0.4 of density < 0.025, velocity < 0.04,
                pressure < 0.03, internal energy < 0.05 (measured 0.015, 0.027, 0.018, 0.033);
@@ -1101,9 +1103,17 @@ def dam_break_impact():
     c.clean()
 
 
-{"freeBody3D": free_body_3d, "predictorCorrector": predictor_corrector, "dampingZone": damping_zone, "freeBody": free_body, "wedgeDrop": wedge_drop, "shearCavity": shear_cavity, "lidDrivenCavity": lid_driven_cavity, "shockTube": shock_tube, "wedgeEntry": wedge_entry, "wedgeEntryWithoutContact": lambda: wedge_entry("none"), "symmetryPlane": symmetry_plane, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "poiseuilleStress": lambda: poiseuille("stress"), "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "damBreakConvergence": dam_break_convergence, "restart": restart, "interrupt": interrupt,
+cases = {"freeBody3D": free_body_3d, "predictorCorrector": predictor_corrector, "dampingZone": damping_zone, "freeBody": free_body, "wedgeDrop": wedge_drop, "shearCavity": shear_cavity, "lidDrivenCavity": lid_driven_cavity, "shockTube": shock_tube, "wedgeEntry": wedge_entry, "wedgeEntryWithoutContact": lambda: wedge_entry("none"), "symmetryPlane": symmetry_plane, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "poiseuilleStress": lambda: poiseuille("stress"), "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "damBreakConvergence": dam_break_convergence, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up, "staleResults": stale_results, "killDuringWrite": kill_during_write,
  "leavingDomain": leaving_domain,
- "wallJet": wall_jet, "damBreakImpact": dam_break_impact}[which]()
+ "wallJet": wall_jet, "damBreakImpact": dam_break_impact}
+# one list of cases: tests/regression/cases.txt, from which CMake makes the ctests
+listed = [l.strip() for l in open(os.path.join(srcdir, "tests", "regression", "cases.txt")) if l[:1].isalpha()]
+if sorted(listed) != sorted(cases):
+    sys.exit(f"tests/regression/cases.txt lists {sorted(set(listed) - set(cases))} that the script lacks and lacks "
+             f"{sorted(set(cases) - set(listed))} that it has: keep the two the same")
+if which not in cases:
+    sys.exit(f"no regression case '{which}' (tests/regression/cases.txt lists {', '.join(listed)})")
+cases[which]()
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
