@@ -47,7 +47,7 @@
                0.4243 (0.371 at this spacing); C_F measured 15.12 (14.87 before the loads included the fluid's mirror image; the 1.6 m tank without
                damping: 14.71); no reflection warning (the damping zone absorbs the waves)
   wedgeEntryWithoutContact  the same with the walls' contact off (wallBoundary impact none):
-               the same figures but the count of particles inside the wedge
+               the same figures (the single-precision test runs it too)
   shockTube    the shockTube tutorial (Liu & Liu's set-up) against the exact Riemann solution
                at t = 0.2 s: L1 errors over -0.4 <= x <= 0.4 of density < 0.025, velocity < 0.04,
                pressure < 0.03, internal energy < 0.05 (measured 0.015, 0.027, 0.018, 0.033);
