@@ -102,7 +102,7 @@ void Simulation<D>::bindScheme() {
                         imageNormalVelocity.resize(mirror->of.size());
                         for (std::size_t q = 0; q < mirror->of.size(); ++q) {
                             for (int d = 0; d < D; ++d)
-                                imageNormal[q * D + d] = (d == symmetryAxis_ ? -1 : 1) * wallNormal_[mirror->of[q] * D + d];
+                                imageNormal[q * D + d] = (d == symmetry_.axis() ? -1 : 1) * wallNormal_[mirror->of[q] * D + d];
                             imageNormalVelocity[q] = wallNormalVelocity_[mirror->of[q]];
                         }
                     }

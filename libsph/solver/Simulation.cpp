@@ -137,8 +137,7 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     attributes["domainMax"] = std::vector<Real>(domain_.max.data(), domain_.max.data() + D);
 
     if (const auto sym = attributes.find("symmetryPlane"); sym != attributes.end() && sym->second.size() == 2) {
-        symmetryAxis_ = static_cast<int>(sym->second[0]);
-        symmetryPosition_ = sym->second[1];
+        symmetry_ = SymmetryPlaneBoundary<D>(static_cast<int>(sym->second[0]), sym->second[1], kernelSupport(scheme_.kernel) * h_);
         if (scheme_.arkode) fail(c.system("sphSchemes").string() + ": 'integrator': arkode does not support the symmetry plane");
     }
     readBodyMotions(c);
@@ -295,7 +294,7 @@ Real Simulation<D>::interpolate(const std::string& name, int component, const Ve
     const Field& field = fluid.field(name);
     const Real *m = fluid.data("mass"), *rho = fluid.data("density");
     // a vector's component normal to the symmetry plane changes sign in the mirror image
-    const bool odd = field.components == D && component == symmetryAxis_;
+    const bool odd = field.components == D && component == symmetry_.axis();
     Real sum = 0, weight = 0;
     forFluidNear(x, [&](Label j, const Vec<D>& r, bool mirrored) {
         const Real w = kernelW_(r.norm()) * m[j] / rho[j];
@@ -474,7 +473,7 @@ RatesInput<D> Simulation<D>::ratesInput(const FluidArrays<D>& f) {
                              solid.data("density"), solid.data("pressure"), solid.data("mass"),
                              viscousVelocity_[k].data(), scheme_.noSlip, solid.data("normal")});
     }
-    for (const Mirror& m : mirrors_)
+    for (const Mirror& m : symmetry_.mirrors())
         in.solids.push_back({&m.cells.start(), m.x.data(), m.v.data(), m.rho.data(), m.p.data(), m.m.data(),
                              m.viscous.data(), m.source < 0 || scheme_.noSlip, m.source < 0 ? nullptr : m.normal.data()});
     in.impact = wallImpact();
@@ -488,66 +487,13 @@ RatesInput<D> Simulation<D>::ratesInput(const FluidArrays<D>& f) {
 }
 
 template <int D>
-void Simulation<D>::buildMirrors() {
-    mirrors_.clear();
-    if (symmetryAxis_ < 0) return;
-    const int a = symmetryAxis_;
-    const Real reach = kernelSupport(scheme_.kernel) * h_;
-    auto mirror = [&](long source, const ParticleSet& set, const Real* viscous) {
-        Mirror m;
-        m.source = source;
-        const Real* x = set.data("position");
-        for (std::size_t i = 0; i < set.size(); ++i)
-            if (x[i * D + a] - symmetryPosition_ < reach) m.of.push_back(i);
-        const std::size_t n = m.of.size();
-        std::vector<Real> images(n * D);
-        for (std::size_t k = 0; k < n; ++k)
-            for (int d = 0; d < D; ++d)
-                images[k * D + d] = d == a ? 2 * symmetryPosition_ - x[m.of[k] * D + d] : x[m.of[k] * D + d];
-        if (m.cells.build(grid_, images.data(), n) >= 0)
-            fail("the mirror images across the symmetry plane leave the domain: enlarge domain in system/controlDict");
-        std::vector<std::size_t> sorted(n);
-        for (std::size_t k = 0; k < n; ++k) sorted[k] = m.of[m.cells.order()[k]];
-        m.of.swap(sorted);
-        m.x.resize(n * D), m.v.resize(n * D), m.viscous.resize(n * D), m.normal.resize(source < 0 ? 0 : n * D);
-        const Real* normal = source < 0 ? nullptr : set.data("normal");
-        m.rho.resize(n), m.p.resize(n), m.m.resize(n);
-        const Real *v = set.data("velocity"), *mass = set.data("mass");
-        const bool slides = source >= 0 && motions_[source] && !motions_[source]->translates();  // at rest, see ratesInput
-        for (std::size_t k = 0; k < n; ++k) {
-            const std::size_t i = m.of[k];
-            for (int d = 0; d < D; ++d) {
-                const Real sign = d == a ? -1 : 1;
-                m.x[k * D + d] = d == a ? 2 * symmetryPosition_ - x[i * D + d] : x[i * D + d];
-                m.v[k * D + d] = slides ? 0 : sign * v[i * D + d];
-                m.viscous[k * D + d] = sign * (viscous ? viscous[i * D + d] : v[i * D + d]);
-                if (normal) m.normal[k * D + d] = sign * normal[i * D + d];
-            }
-            m.m[k] = mass[i];
-        }
-        mirrors_.push_back(std::move(m));
-    };
-    mirror(-1, sets_[fluid_], nullptr);
-    for (std::size_t k = 0; k < solids_.size(); ++k) mirror(static_cast<long>(k), sets_[solids_[k]], viscousVelocity_[k].data());
-    if (solids_.size() + mirrors_.size() > 8) fail("more than 8 wall, body and mirror sets");
-    refreshMirrors();
-}
-
-template <int D>
-void Simulation<D>::refreshMirrors(MirrorsOf which) {
-    for (Mirror& m : mirrors_) {
-        if ((which == MirrorsOf::fluid && m.source >= 0) || (which == MirrorsOf::solids && m.source < 0)) continue;
-        const ParticleSet& set = m.source < 0 ? sets_[fluid_] : sets_[solids_[m.source]];
-        const Real *rho = set.data("density"), *p = set.data("pressure");
-        const Real* viscous = m.source < 0 ? nullptr : viscousVelocity_[m.source].data();
-        for (std::size_t k = 0; k < m.of.size(); ++k) {
-            m.rho[k] = rho[m.of[k]];
-            m.p[k] = p[m.of[k]];
-            if (viscous)
-                for (int d = 0; d < D; ++d)
-                    m.viscous[k * D + d] = (d == symmetryAxis_ ? -1 : 1) * viscous[m.of[k] * D + d];
-        }
+typename SymmetryPlaneBoundary<D>::Sources Simulation<D>::mirrorSources() const {
+    typename SymmetryPlaneBoundary<D>::Sources s{&sets_[fluid_], {}, &viscousVelocity_, {}};
+    for (std::size_t k = 0; k < solids_.size(); ++k) {
+        s.solids.push_back(&sets_[solids_[k]]);
+        s.slides.push_back(motions_[k] && !motions_[k]->translates());  // at rest, see ratesInput
     }
+    return s;
 }
 
 template <int D>
@@ -602,9 +548,9 @@ void Simulation<D>::evaluateAcceleration() {
     RatesInput<D> in = ratesInput();
     double t0 = wallSeconds();
     if (!scheme_.dynamicWalls) {
-        refreshMirrors(MirrorsOf::fluid);  // the fluid's image, which the walls' extrapolation includes
+        refreshMirrors(SymmetryPlaneBoundary<D>::Of::fluid);  // the fluid's image, which the walls' extrapolation includes
         for (std::size_t k = 0; k < solids_.size(); ++k) wallPressure_(in.fluid, k);
-        refreshMirrors(MirrorsOf::solids);  // then the walls' images, with the pressure just extrapolated
+        refreshMirrors(SymmetryPlaneBoundary<D>::Of::solids);  // then the walls' images, with the pressure just extrapolated
     } else {
         refreshMirrors();
     }
@@ -657,7 +603,7 @@ void Simulation<D>::setUpDamping(const std::array<bool, D>& periodic) {
     for (int a = 0; a < D; ++a) {
         damping_.low[a] = attributes["dampingWallsMin"][a];
         damping_.high[a] = attributes["dampingWallsMax"][a];
-        damping_.lowDamped[a] = !periodic[a] && a != symmetryAxis_;
+        damping_.lowDamped[a] = !periodic[a] && a != symmetry_.axis();
         damping_.highDamped[a] = !periodic[a] && (a != D - 1 || D == 1);  // not the free surface on top
     }
     dampingSurface_ = attributes["dampingSurface"][0];
@@ -731,7 +677,7 @@ void Simulation<D>::shiftParticles(Real dt) {
             v[i * D + d] += shiftVelocity_[i * D + d];
         }
         grid_.wrap(x + i * D);
-        reflectAcrossSymmetryPlane(x + i * D);
+        symmetry_.reflect(x + i * D);
     }
 }
 

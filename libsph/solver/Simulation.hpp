@@ -20,6 +20,7 @@
 #include "bodies/BodyMotion.hpp"
 #include "bodies/FreeBody.hpp"
 #include "boundaries/DampingZone.hpp"
+#include "boundaries/SymmetryPlaneBoundary.hpp"
 #include "case/Case.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "integrators/Integrator.hpp"
@@ -69,7 +70,7 @@ private:
     void setNow(double t) override { time_ = t; }
     bool keepInDomain(Real* x, Real* v) const override {
         grid_.wrap(x);
-        return reflectAcrossSymmetryPlane(x, v);
+        return symmetry_.reflect(x, v);
     }
     void sortFluid() override {
         sortIntoCells();
@@ -110,14 +111,6 @@ private:
     //- What every step ends with, after the fluid's state is updated: the damping zone, the
     //  free bodies' loads for the next step, particle shifting, the clock and the checks
     void finishStep(Real dt) override;
-    //- A fluid particle at x that drifted across the symmetry plane is reflected back (its
-    //  velocity v too, where given); returns whether it was
-    bool reflectAcrossSymmetryPlane(Real* x, Real* v = nullptr) const {
-        if (symmetryAxis_ < 0 || x[symmetryAxis_] >= symmetryPosition_) return false;
-        x[symmetryAxis_] = 2 * symmetryPosition_ - x[symmetryAxis_];
-        if (v) v[symmetryAxis_] = -v[symmetryAxis_];
-        return true;
-    }
     //- f (components per particle) into the order of the fluid's last sort
     void permuteLikeFluid(std::vector<Real>& f, int components) override;
     std::vector<Real> permuteScratch_;
@@ -148,35 +141,18 @@ private:
     std::vector<Vec<D>, Eigen::aligned_allocator<Vec<D>>> bodyAcceleration_;  // per solid set
     std::vector<std::vector<Real>> particleAcceleration_;  // per solid set, per particle when it turns
     std::vector<Real> restingVelocity_;  // zeros: the continuity velocity of a body whose surface only slides
-    // Mirror images across the symmetry plane of the particles within a kernel support of
-    // it (the fluid's and each solid set's), rebuilt every step; the fluid sees them as
-    // solid neighbours, so the plane acts as a free-slip mirror. A fluid particle that
-    // drifts across the plane is reflected back (its image crossing the other way).
-    struct Mirror {
-        long source;  // -1: the fluid, else the solid set's index in solids_
-        std::vector<std::size_t> of;  // source particle of each image
-        std::vector<Real> x, v, rho, p, m, viscous, normal;  // normal: a solid's image only
-        CellList<D> cells;
-        //- The image as fluid neighbours (the fluid's image: source -1)
-        FluidNeighbours<D> fluid() const {
-            return {&cells.start(), FluidArrays<D>{x.data(), v.data(), rho.data(), p.data(), m.data(), of.size()}};
-        }
-    };
-    //- The fluid's mirror image across the symmetry plane, or nullptr
-    const Mirror* fluidImage() const {
-        for (const Mirror& m : mirrors_)
-            if (m.source < 0) return &m;
-        return nullptr;
+    SymmetryPlaneBoundary<D> symmetry_;  // off where the case has none
+    using Mirror = typename SymmetryPlaneBoundary<D>::Mirror;
+    const Mirror* fluidImage() const { return symmetry_.fluidImage(); }
+    //- The sets the symmetry plane mirrors, as they are now
+    typename SymmetryPlaneBoundary<D>::Sources mirrorSources() const;
+    void buildMirrors() { symmetry_.build(grid_, mirrorSources()); }
+    //- Copy the sources' current state into their images: the fluid's, the walls' and bodies', or both
+    void refreshMirrors(typename SymmetryPlaneBoundary<D>::Of which = SymmetryPlaneBoundary<D>::Of::all) {
+        symmetry_.refresh(mirrorSources(), which);
     }
-    std::vector<Mirror> mirrors_;
-    int symmetryAxis_ = -1;
-    Real symmetryPosition_ = 0;
     DampingZone<D> damping_;
     Real dampingSurface_ = 0;  // height of the water's top at the first start (hydrostatic reference)
-    void buildMirrors();
-    //- Copy the sources' current state into their images: the fluid's, the walls' and bodies', or both
-    enum class MirrorsOf { fluid, solids, all };
-    void refreshMirrors(MirrorsOf which = MirrorsOf::all);
     std::size_t solidIndex(const std::string& set) const;
     //- Calls f(j, r) for each fluid particle j within the kernel support of x, r = x - x_j
     //  (nearest image), and for the mirror image of each fluid particle near the symmetry

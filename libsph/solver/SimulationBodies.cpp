@@ -58,10 +58,10 @@ void Simulation<D>::readBodyMotions(const Case& c) {
 
 template <int D>
 int Simulation<D>::halvedAxis(const ParticleSet& body) const {
-    if (symmetryAxis_ < 0) return -1;
+    if (symmetry_.axis() < 0) return -1;
     const Real* x = body.data("position");
     for (std::size_t i = 0; i < body.size(); ++i)
-        if (x[i * D + symmetryAxis_] - symmetryPosition_ < dx_) return symmetryAxis_;
+        if (x[i * D + symmetry_.axis()] - symmetry_.position() < dx_) return symmetry_.axis();
     return -1;
 }
 
@@ -118,7 +118,7 @@ void Simulation<D>::warnOfReflections(const std::array<bool, D>& periodic, bool 
         Real nearest = HUGE_VAL;
         for (int a = 0; a < D; ++a) {
             if (periodic[a]) continue;
-            if (a != symmetryAxis_) nearest = std::min(nearest, box.min[a] - water.min[a]);
+            if (a != symmetry_.axis()) nearest = std::min(nearest, box.min[a] - water.min[a]);
             if (a != D - 1 || D == 1) nearest = std::min(nearest, water.max[a] - box.max[a]);
         }
         if (!std::isfinite(nearest)) continue;
