@@ -17,11 +17,15 @@
 //     set's attributes, so a restart damps the same layer.
 //     (sphSchemes: damping {type: none | walls, width, rate})
 
+#include "core/Error.hpp"
 #include "core/Types.hpp"
+#include "particles/ParticleSet.hpp"
+#include "physics/EquationOfState.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 
 namespace sph {
 
@@ -30,6 +34,61 @@ struct DampingZone {
     Vec<D> low = Vec<D>::Zero(), high = Vec<D>::Zero();  // the walls' positions
     std::array<bool, D> lowDamped{}, highDamped{};
     Real width = 0, rate = 0;
+    Real surface = 0;  // height of the water's top at the first start (the hydrostatic reference)
+
+    //- The layer of a run on this fluid: its walls from the fluid set's attributes, or at the
+    //  first start from the water's box now (then kept there); not on periodic axes, the
+    //  symmetry plane's side (axis symmetryAxis, -1: none) or the top. where: the dictionary
+    //  (system/sphSchemes) for messages
+    static DampingZone setUp(ParticleSet& fluid, const Vec<D>& gravity, Real dx, const std::array<bool, D>& periodic,
+                             int symmetryAxis, Real width, Real rate, const std::string& where) {
+        DampingZone z;
+        auto& attributes = fluid.attributes();
+        const Real g = gravity.norm();
+        auto height = [&](const Vec<D>& x) { return g > 0 ? -gravity.dot(x) / g : Real(0); };
+        if (!attributes.count("dampingWallsMin")) {  // the first start: the water's box, grown to the walls
+            if (fluid.size() == 0) fail(where + ": 'damping': no fluid to damp");
+            Vec<D> lo = fluid.vec<D>("position", 0), hi = lo;
+            Real top = -HUGE_VAL;
+            for (std::size_t i = 0; i < fluid.size(); ++i) {
+                lo = lo.cwiseMin(fluid.vec<D>("position", i));
+                hi = hi.cwiseMax(fluid.vec<D>("position", i));
+                top = std::max(top, height(fluid.vec<D>("position", i)));
+            }
+            lo -= Vec<D>::Constant(0.5 * dx);
+            hi += Vec<D>::Constant(0.5 * dx);
+            attributes["dampingWallsMin"] = std::vector<Real>(lo.data(), lo.data() + D);
+            attributes["dampingWallsMax"] = std::vector<Real>(hi.data(), hi.data() + D);
+            attributes["dampingSurface"] = {top + 0.5 * dx};
+        }
+        for (int a = 0; a < D; ++a) {
+            z.low[a] = attributes["dampingWallsMin"][a];
+            z.high[a] = attributes["dampingWallsMax"][a];
+            z.lowDamped[a] = !periodic[a] && a != symmetryAxis;
+            z.highDamped[a] = !periodic[a] && (a != D - 1 || D == 1);  // not the free surface on top
+        }
+        z.surface = attributes["dampingSurface"][0];
+        z.width = width;
+        z.rate = rate;
+        for (int a = 0; a < D; ++a)
+            if ((z.lowDamped[a] || z.highDamped[a]) && z.width >= 0.5 * (z.high[a] - z.low[a]))
+                fail(where + ": 'damping': width " + std::to_string(z.width) + " m fills the water (" +
+                     std::to_string(z.high[a] - z.low[a]) + " m across along axis " + std::to_string(a) +
+                     "): expected a layer along the walls, less than half of it");
+        return z;
+    }
+
+    //- Damp the fluid over a step dt towards the hydrostatic density of eos under gravity
+    void damp(Real dt, ParticleSet& fluid, const EquationOfState& eos, const Vec<D>& gravity) const {
+        const Real g = gravity.norm();
+        const Real rhoStill = eos.density(eos.backgroundPressure);
+        apply(dt, fluid.size(), fluid.data("position"), fluid.data("velocity"), fluid.data("density"),
+              [&](const Eigen::Map<const Vec<D>>& x) {
+                  if (g == 0) return rhoStill;
+                  const Real depth = surface + gravity.dot(Vec<D>(x)) / g;
+                  return depth > 0 ? eos.density(eos.backgroundPressure + eos.rho0 * g * depth) : rhoStill;
+              });
+    }
 
     //- w: (1 - d / width)^2 within width of a damped wall, else 0
     Real weight(const Vec<D>& x) const {

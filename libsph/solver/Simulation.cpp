@@ -141,7 +141,10 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         if (scheme_.arkode) fail(c.system("sphSchemes").string() + ": 'integrator': arkode does not support the symmetry plane");
     }
     readBodyMotions(c);
-    if (scheme_.damping) setUpDamping(periodic);
+    if (scheme_.damping)
+        damping_ = DampingZone<D>::setUp(fluid, gravity_, dx_, periodic, symmetry_.axis(), scheme_.dampingWidth,
+                                         scheme_.dampingRate.value_or(9 * eos_.c0 / scheme_.dampingWidth),
+                                         c.system("sphSchemes").string());
     warnOfReflections(periodic, log);
     const Real support = kernelSupport(scheme_.kernel) * h_;
     try {
@@ -580,59 +583,9 @@ void Simulation<D>::kickEnergy(Real dt) {
 }
 
 template <int D>
-void Simulation<D>::setUpDamping(const std::array<bool, D>& periodic) {
-    ParticleSet& fluid = sets_[fluid_];
-    auto& attributes = fluid.attributes();
-    const Real g = gravity_.norm();
-    auto height = [&](const Vec<D>& x) { return g > 0 ? -gravity_.dot(x) / g : Real(0); };
-    if (!attributes.count("dampingWallsMin")) {  // the first start: the water's box, grown to the walls
-        if (fluid.size() == 0) fail(case_.system("sphSchemes").string() + ": 'damping': no fluid to damp");
-        Vec<D> lo = fluid.vec<D>("position", 0), hi = lo;
-        Real top = -HUGE_VAL;
-        for (std::size_t i = 0; i < fluid.size(); ++i) {
-            lo = lo.cwiseMin(fluid.vec<D>("position", i));
-            hi = hi.cwiseMax(fluid.vec<D>("position", i));
-            top = std::max(top, height(fluid.vec<D>("position", i)));
-        }
-        lo -= Vec<D>::Constant(0.5 * dx_);
-        hi += Vec<D>::Constant(0.5 * dx_);
-        attributes["dampingWallsMin"] = std::vector<Real>(lo.data(), lo.data() + D);
-        attributes["dampingWallsMax"] = std::vector<Real>(hi.data(), hi.data() + D);
-        attributes["dampingSurface"] = {top + 0.5 * dx_};
-    }
-    for (int a = 0; a < D; ++a) {
-        damping_.low[a] = attributes["dampingWallsMin"][a];
-        damping_.high[a] = attributes["dampingWallsMax"][a];
-        damping_.lowDamped[a] = !periodic[a] && a != symmetry_.axis();
-        damping_.highDamped[a] = !periodic[a] && (a != D - 1 || D == 1);  // not the free surface on top
-    }
-    dampingSurface_ = attributes["dampingSurface"][0];
-    damping_.width = scheme_.dampingWidth;
-    damping_.rate = scheme_.dampingRate.value_or(9 * eos_.c0 / scheme_.dampingWidth);
-    for (int a = 0; a < D; ++a)
-        if ((damping_.lowDamped[a] || damping_.highDamped[a]) && damping_.width >= 0.5 * (damping_.high[a] - damping_.low[a]))
-            fail(case_.system("sphSchemes").string() + ": 'damping': width " + std::to_string(damping_.width) +
-                 " m fills the water (" + std::to_string(damping_.high[a] - damping_.low[a]) + " m across along axis " +
-                 std::to_string(a) + "): expected a layer along the walls, less than half of it");
-}
-
-template <int D>
-void Simulation<D>::damp(Real dt) {
-    ParticleSet& fluid = sets_[fluid_];
-    const Real g = gravity_.norm();
-    const Real rhoStill = eos_.density(eos_.backgroundPressure);
-    damping_.apply(dt, fluid.size(), fluid.data("position"), fluid.data("velocity"), fluid.data("density"),
-                   [&](const Eigen::Map<const Vec<D>>& x) {
-                       if (g == 0) return rhoStill;
-                       const Real depth = dampingSurface_ + gravity_.dot(Vec<D>(x)) / g;
-                       return depth > 0 ? eos_.density(eos_.backgroundPressure + eos_.rho0 * g * depth) : rhoStill;
-                   });
-}
-
-template <int D>
 void Simulation<D>::finishStep(Real dt) {
     if (scheme_.damping) {
-        damp(dt);
+        damping_.damp(dt, sets_[fluid_], eos_, gravity_);
         updatePressure();
     }
     updateFreeBodyLoads();  // for the next step (before the shift: the state the walls' pressure is of)

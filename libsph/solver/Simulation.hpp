@@ -115,9 +115,6 @@ private:
     void permuteLikeFluid(std::vector<Real>& f, int components) override;
     std::vector<Real> permuteScratch_;
     std::vector<Real> shearRate_;  // eps per fluid particle (stress viscosity)
-    //- The damping zone's walls: from the fluid set's attributes, or the water's box now
-    void setUpDamping(const std::array<bool, D>& periodic);
-    void damp(Real dt);
     void checkState() const;
     void write(const std::string& name);
     void printHeader(const std::string& startName) const;
@@ -152,7 +149,6 @@ private:
         symmetry_.refresh(mirrorSources(), which);
     }
     DampingZone<D> damping_;
-    Real dampingSurface_ = 0;  // height of the water's top at the first start (hydrostatic reference)
     std::size_t solidIndex(const std::string& set) const;
     //- Calls f(j, r) for each fluid particle j within the kernel support of x, r = x - x_j
     //  (nearest image), and for the mirror image of each fluid particle near the symmetry
