@@ -35,44 +35,44 @@ decltype(auto) withDiffusion(DensityDiffusionType type, F&& f) {
 
 template <int D>
 SolidArrays<D> Simulation<D>::solidArrays(std::size_t k) {
-    ParticleSet& solid = sets_[solids_[k]];
+    ParticleSet& solid = sys_.solid(k);
     return SolidArrays<D>{solid.data("position"), solid.data("velocity"), solid.data("density"),
-                          solid.data("pressure"), viscousVelocity_[k].data(), solid.size(), bodyAcceleration_[k],
-                          particleAcceleration_[k].empty() ? nullptr : particleAcceleration_[k].data(),
+                          solid.data("pressure"), viscousVelocity_[k].data(), solid.size(), bodies_.acceleration(k),
+                          bodies_.particleAcceleration(k),
                           solid.data("normal")};
 }
 
 template <int D>
 void Simulation<D>::bindScheme() {
-    artificial_ = ArtificialViscosity{scheme_.alpha, scheme_.beta, eos_.c0, h_};
+    artificial_ = ArtificialViscosity{scheme_.alpha, scheme_.beta, eos_.c0, sys_.h()};
     const Real g = gravity_.norm();
     const Real B = eos_.rho0 * eos_.c0 * eos_.c0 / eos_.gamma;
     withKernel(scheme_.kernel, [&](auto kernel) {
         using K = decltype(kernel);
-        kernelW_ = [k = KernelAt<K, D>(h_)](Real r) { return k.W(r); };
-        scheme_.shift.inverseWdx = 1 / KernelAt<K, D>(h_).W(dx_);
+        kernelW_ = [k = KernelAt<K, D>(sys_.h())](Real r) { return k.W(r); };
+        scheme_.shift.inverseWdx = 1 / KernelAt<K, D>(sys_.h()).W(sys_.dx());
         scheme_.shift.surfaceDivergence = scheme_.surfaceDivergence ? *scheme_.surfaceDivergence : 0.75 * D;
         densityGradient_ = [](const RatesInput<D>& in, Real* out) { computeRenormalisedDensityGradient<D, K>(in, out); };
         densitySum_ = [](const RatesInput<D>& in, bool normalised, Real* rho, NeighbourList<D>& list,
                          const ShiftSums<D>* shift) { computeDensitySum<D, K>(in, normalised, rho, list, shift); };
         dynamicWalls_ = [this](const FluidArrays<D>& f, std::size_t k, Real dt) {
-            advanceDynamicBoundary<D, K>(grid_, fluidCells_.start(), f, solidCells_[k].cellOfParticle(),
-                                         solidArrays(k), h_, eos_, dt);
+            advanceDynamicBoundary<D, K>(sys_.grid(), sys_.fluidCells().start(), f, sys_.solidCells(k).cellOfParticle(),
+                                         solidArrays(k), sys_.h(), eos_, dt);
         };
         wallPressure_ = [this](const FluidArrays<D>& f, std::size_t k) {
             // and the fluid's mirror image across the symmetry plane (its state refreshed first)
             const Mirror* mirror = fluidImage();
             const FluidNeighbours<D> image = mirror ? mirror->fluid() : FluidNeighbours<D>{};
-            extrapolateWallPressure<D, K>(grid_, fluidCells_.start(), f, solidCells_[k].cellOfParticle(),
-                                          solidArrays(k), Vec<D>(gravity_ + bodyForce_), h_, eos_,
+            extrapolateWallPressure<D, K>(sys_.grid(), sys_.fluidCells().start(), f, sys_.solidCells(k).cellOfParticle(),
+                                          solidArrays(k), Vec<D>(gravity_ + bodyForce_), sys_.h(), eos_,
                                           mirror ? &image : nullptr);
         };
         withPressureGradient(scheme_.pressureGradient, [&](auto pg) {
             constexpr PressureGradientForm PG = decltype(pg)::value;
             solidLoads_ = [this](std::size_t k, const Vec<D>& reference) {
-                ParticleSet& fluid = sets_[fluid_];
-                const ParticleSet& solid = sets_[solids_[k]];
-                const LaminarViscosity laminar{nu_, h_};
+                ParticleSet& fluid = sys_.fluid();
+                const ParticleSet& solid = sys_.solid(k);
+                const LaminarViscosity laminar{nu_, sys_.h()};
                 const bool viscous = scheme_.noSlip;
                 const FluidArrays<D> f{fluid.data("position"), fluid.data("velocity"), fluid.data("density"),
                                        fluid.data("pressure"), fluid.data("mass"), fluid.size()};
@@ -80,8 +80,8 @@ void Simulation<D>::bindScheme() {
                 const WallImpact impact = wallImpact();
                 auto loadsFrom = [&](const std::vector<Label>& start, const FluidArrays<D>& fluidArrays,
                                      const Real* fluidNormal, const Real* fluidNormalVelocity) {
-                    return computeSolidLoads<D, K, PG>(grid_, start, fluidArrays, solidCells_[k].cellOfParticle(),
-                                                       solidArrays(k), solid.data("mass"), h_,
+                    return computeSolidLoads<D, K, PG>(sys_.grid(), start, fluidArrays, sys_.solidCells(k).cellOfParticle(),
+                                                       solidArrays(k), solid.data("mass"), sys_.h(),
                                                        viscous && scheme_.viscosity ? &artificial_ : nullptr,
                                                        // the stress viscosity's walls act through Morris's pair term too
                                                        viscous && scheme_.newtonian() ? &laminar : nullptr,
@@ -89,7 +89,7 @@ void Simulation<D>::bindScheme() {
                 };
                 // the fluid particles' wall normals of the last acceleration pass (WallImpact.hpp)
                 const bool normals = impact.on() && wallNormal_.size() == fluid.size() * D;
-                SolidLoads<D> loads = loadsFrom(fluidCells_.start(), f, normals ? wallNormal_.data() : nullptr,
+                SolidLoads<D> loads = loadsFrom(sys_.fluidCells().start(), f, normals ? wallNormal_.data() : nullptr,
                                                 normals ? wallNormalVelocity_.data() : nullptr);
                 // a set the symmetry plane cuts also feels the fluid's mirror image across it
                 // (the image's pressure and density are those of the step's acceleration pass)
@@ -117,7 +117,7 @@ void Simulation<D>::bindScheme() {
             withDiffusion(scheme_.diffusion, [&](auto dt) {
                 constexpr DensityDiffusionType DT = decltype(dt)::value;
                 DensityDiffusion<DT> diffusion;
-                diffusion.coefficient = scheme_.delta * h_ * eos_.c0;
+                diffusion.coefficient = scheme_.delta * sys_.h() * eos_.c0;
                 diffusion.g = g;
                 diffusion.rho0 = eos_.rho0;
                 diffusion.linearEquationOfState = eos_.type == EquationOfState::Type::linear;

@@ -14,7 +14,9 @@
 //     and the run picks dt = min of the acoustic and force conditions, clipped to write times.
 //     The fluid's acceleration is part of the written state, so a run restarted from a
 //     written time continues exactly as the uninterrupted run.
-//     Files: Simulation.cpp (set-up, passes, checks, the run loop), SimulationBodies.cpp
+//     Parts: FluidSystem (the particles, cells, neighbour lists and clock; sorting,
+//     pressure, time step, checks), the integrator, SymmetryPlaneBoundary (mirror images),
+//     DampingZone. Files: Simulation.cpp (set-up, passes, the run loop), SimulationBodies.cpp
 //     (moving and free bodies), SchemeBinding.cpp (the passes bound).
 
 #include "bodies/BodyMotion.hpp"
@@ -28,6 +30,8 @@
 #include "particles/ParticleSet.hpp"
 #include "physics/EquationOfState.hpp"
 #include "solver/FluidRates.hpp"
+#include "solver/FluidSystem.hpp"
+#include "solver/RigidBodies.hpp"
 #include "solver/SolverSettings.hpp"
 
 #include <array>
@@ -45,31 +49,33 @@ public:
     int run();
 
     //- Advance one step of size dt with the integrator (public for tests and benchmarks)
-    void step(Real dt) { integrator_->step(*this, dt, time_ + dt); }
-    Real stableTimeStep() const override;
-    double time() const override { return time_; }
+    void step(Real dt) { integrator_->step(*this, dt, sys_.time() + dt); }
+    Real stableTimeStep() const override { return sys_.stableTimeStep(); }
+    double time() const override { return sys_.time(); }
     Real interpolate(const std::string& field, int component, const Vec<D>& x) const override;
-    int components(const std::string& field, const std::string& where) const override;
-    bool inDomain(const Vec<D>& x) const override;
-    std::vector<std::string> solidNames() const override;
+    int components(const std::string& field, const std::string& where) const override {
+        return sys_.components(field, where);
+    }
+    bool inDomain(const Vec<D>& x) const override { return sys_.inDomain(x); }
+    std::vector<std::string> solidNames() const override { return sys_.solidNames(); }
     SolidLoads<D> solidLoads(const std::string& set) const override;
     typename SimulationState<D>::SurfaceSample sampleSurface(const std::string& set, const Vec<D>& x) const override;
     Vec<D> displacement(const std::string& set) const override;
     std::vector<Real> orientation(const std::string& set) const override;
     Vec<D> referencePoint(const std::string& set) const override;
-    const ParticleSet& fluid() const { return sets_[fluid_]; }
+    const ParticleSet& fluid() const { return sys_.fluid(); }
     //- Fluid-fluid and fluid-solid pairs within the support in the last step (each counted
     //  once per fluid particle that sees it)
-    std::size_t pairCount() const;
-    const std::vector<ParticleSet>& sets() const { return sets_; }
+    std::size_t pairCount() const { return sys_.pairCount(); }
+    const std::vector<ParticleSet>& sets() const { return sys_.sets(); }
 
 private:
     // the operations integrators compose their steps from (integrators/Integrator.hpp)
-    ParticleSet& fluidSet() override { return sets_[fluid_]; }
-    double now() const override { return time_; }
-    void setNow(double t) override { time_ = t; }
+    ParticleSet& fluidSet() override { return sys_.fluid(); }
+    double now() const override { return sys_.time(); }
+    void setNow(double t) override { sys_.setTime(t); }
     bool keepInDomain(Real* x, Real* v) const override {
-        grid_.wrap(x);
+        sys_.grid().wrap(x);
         return symmetry_.reflect(x, v);
     }
     void sortFluid() override {
@@ -81,28 +87,21 @@ private:
     void addPhaseTimes(double t0, double t1, double t2, double t3, double t4, double end) override {
         times_.addStep(t0, t1, t2, t3, t4, end);
     }
-    const std::vector<Label>& sortPositions(const Real* x, std::size_t n) override;
+    const std::vector<Label>& sortPositions(const Real* x, std::size_t n) override { return sys_.sortPositions(x, n); }
     void ratesOf(const FluidArrays<D>& fluid, Real* densityRate, Real* acceleration) override;
     Real pressureOf(Real rho) const override { return eos_.pressure(rho); }
     void endAdaptiveStep() override {
-        ++step_;
-        checkState();
+        sys_.countStep();
+        sys_.checkState();
     }
 
     void bindScheme();  // SchemeBinding.cpp
     SolidArrays<D> solidArrays(std::size_t solid);
-    //- The fluid into cell order (the cell list rebuilt; leaving particles removed or a stop)
-    void sortIntoCells();
-    //- leavingDomain remove: drop the fluid particles outside the domain, counted in the
-    //  fluid's attributes removedParticles, removedMass and removedMomentum (at removal)
-    void removeLeavingParticles();
+    void sortIntoCells() { sys_.sortIntoCells(); }
     RatesInput<D> ratesInput();
     RatesInput<D> ratesInput(const FluidArrays<D>& fluid);
     void evaluateAcceleration() override;
-    //- p = p(rho) of the fluid; a liquid's density first held at the cavitation floor,
-    //  rho >= rho(minimumPressure), so every density update (continuity, shift, damping,
-    //  either integrator) meets it here
-    void updatePressure() override;
+    void updatePressure() override { sys_.updatePressure(); }
     //- A gas: e += dt r(v + dt/2 a), with r the energy rate at the current velocity
     //  ("energyRate") and r(a) ("energyRateOfAcceleration"), dt the kick's length
     void kickEnergy(Real dt) override;
@@ -111,59 +110,41 @@ private:
     //- What every step ends with, after the fluid's state is updated: the damping zone, the
     //  free bodies' loads for the next step, particle shifting, the clock and the checks
     void finishStep(Real dt) override;
-    //- f (components per particle) into the order of the fluid's last sort
-    void permuteLikeFluid(std::vector<Real>& f, int components) override;
-    std::vector<Real> permuteScratch_;
+    void permuteLikeFluid(std::vector<Real>& f, int components) override { sys_.permuteLikeFluid(f, components); }
     std::vector<Real> shearRate_;  // eps per fluid particle (stress viscosity)
-    void checkState() const;
     void write(const std::string& name);
     void printHeader(const std::string& startName) const;
 
     Case case_;
+    FluidSystem<D> sys_;  // the particles, their cells and the clock
     RunControl control_;
     SchemeSettings scheme_;
     EquationOfState eos_;
     Vec<D> gravity_, bodyForce_ = Vec<D>::Zero();
     Real nu_ = 0;
-    std::vector<ParticleSet> sets_;
-    std::size_t fluid_ = 0;
-    std::vector<std::size_t> solids_;
-    Real dx_ = 0, h_ = 0;
-    BoundBox<D> domain_;
-    CellGrid<D> grid_;
-    CellList<D> fluidCells_;
-    std::vector<CellList<D>> solidCells_;
     std::vector<std::vector<Real>> viscousVelocity_;  // per solid set, see AdamiWall.hpp
-    std::vector<std::unique_ptr<BodyMotion<D>>> motions_;  // per solid set: prescribed motion (nullptr: fixed)
-    std::vector<Vec<D>, Eigen::aligned_allocator<Vec<D>>> bodyAcceleration_;  // per solid set
-    std::vector<std::vector<Real>> particleAcceleration_;  // per solid set, per particle when it turns
+    RigidBodies<D> bodies_;  // the solid sets' motions
     std::vector<Real> restingVelocity_;  // zeros: the continuity velocity of a body whose surface only slides
     SymmetryPlaneBoundary<D> symmetry_;  // off where the case has none
     using Mirror = typename SymmetryPlaneBoundary<D>::Mirror;
     const Mirror* fluidImage() const { return symmetry_.fluidImage(); }
     //- The sets the symmetry plane mirrors, as they are now
     typename SymmetryPlaneBoundary<D>::Sources mirrorSources() const;
-    void buildMirrors() { symmetry_.build(grid_, mirrorSources()); }
+    void buildMirrors() { symmetry_.build(sys_.grid(), mirrorSources()); }
     //- Copy the sources' current state into their images: the fluid's, the walls' and bodies', or both
     void refreshMirrors(typename SymmetryPlaneBoundary<D>::Of which = SymmetryPlaneBoundary<D>::Of::all) {
         symmetry_.refresh(mirrorSources(), which);
     }
     DampingZone<D> damping_;
-    std::size_t solidIndex(const std::string& set) const;
+    std::size_t solidIndex(const std::string& set) const { return sys_.solidIndex(set); }
     //- Calls f(j, r) for each fluid particle j within the kernel support of x, r = x - x_j
     //  (nearest image), and for the mirror image of each fluid particle near the symmetry
     //  plane, with mirrored = true and r from the image
     template <class F>
     void forFluidNear(const Vec<D>& x, F&& f) const;
-    void readBodyMotions(const Case& c);
-    //- The symmetry plane's normal axis where the plane cuts this body (the case holds half
-    //  of it), else -1
-    int halvedAxis(const ParticleSet& body) const;
-    //- A moving body's particle velocity and acceleration at time t, from its motion
-    void setBodyVelocity(std::size_t k, Real t);
     //- Warn when a pressure wave from a moving body can come back from a wall before endTime
     void warnOfReflections(const std::array<bool, D>& periodic, bool log) const;
-    void moveBodies(Real dt) override;
+    void moveBodies(Real dt) override { bodies_.move(sys_, dt); }
     std::function<void(const RatesInput<D>&, Real*, NeighbourList<D>&, const ShiftSums<D>*)> densityRate_;
     std::function<void(const RatesInput<D>&, bool, Real*, NeighbourList<D>&, const ShiftSums<D>*)> densitySum_;
     std::vector<Real> summedDensity_;
@@ -173,31 +154,20 @@ private:
     void prepareDensityGradient(RatesInput<D>& in);
     std::unique_ptr<Integrator<D>> integrator_;
     std::function<void(const RatesInput<D>&, const NeighbourList<D>&, Real*, Real*)> acceleration_;
-    std::vector<Real> soundSpeed_;  // a gas's speed of sound per fluid particle
     std::vector<Real> wallNormal_, wallNormalVelocity_;  // q n and v . n of each fluid particle (RatesInput)
-    WallImpact wallImpact() const { return {scheme_.wallImpact ? eos_.c0 : Real(0), dx_}; }
+    WallImpact wallImpact() const { return {scheme_.wallImpact ? eos_.c0 : Real(0), sys_.dx()}; }
     // a gas: the energy equation's pair sum with the acceleration in place of the velocity
     std::function<void(const RatesInput<D>&, const NeighbourList<D>&, const Real*, Real*)> energyRateOf_;
     //- The fluid's loads on solid set k, the moment about reference
     std::function<SolidLoads<D>(std::size_t solid, const Vec<D>& reference)> solidLoads_;
-    //- Per solid set: its free-body motion (nullptr: prescribed or fixed), in motions_
-    std::vector<FreeBody<D>*> freeBodies_;
-    //- The fluid's force and moment on each free body (on solid set k), at the current state
-    void updateFreeBodyLoads();
-    void updateFreeBodyLoads(std::size_t k);
-    //- Keep each free body's state in its set's attributes and append its record
-    void recordFreeBodies();
     std::vector<ParticleShifting::Sums<D>> shiftSums_;  // gathered by the density pass, when shifting
     std::vector<Real> shiftVector_, shiftVelocity_, shiftDensity_;
-    NeighbourList<D> neighbours_;
     std::function<Real(Real)> kernelW_;
     std::vector<std::unique_ptr<FunctionObject<D>>> functions_;
     void evaluateDensityRate() override;
     std::function<void(const FluidArrays<D>&, std::size_t solid)> wallPressure_;
     std::function<void(const FluidArrays<D>&, std::size_t solid, Real dt)> dynamicWalls_;
     ArtificialViscosity artificial_;
-    double time_ = 0;  // in double whatever Real is: a float clock would lose the step size
-    mutable Real maxSpeed_ = 0;
 
 public:
     //- Wall-clock seconds spent in each phase of the step
@@ -216,7 +186,6 @@ public:
 
 private:
     PhaseTimes times_;
-    long step_ = 0;
 };
 
 //- Run the solver on a case (dimension from its particle files); returns the exit status.
