@@ -20,7 +20,7 @@
 //     V + omega z x r and accelerates at A + alpha z x r - omega^2 r.
 
 #include "bodies/RigidRotation.hpp"
-#include "core/Selector.hpp"
+#include "dictionary/Selector.hpp"
 #include "core/Types.hpp"
 
 #include <memory>

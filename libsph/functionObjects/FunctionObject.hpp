@@ -9,7 +9,7 @@
 #include "case/Case.hpp"
 #include "bodies/RigidRotation.hpp"
 #include "boundaries/SolidLoads.hpp"
-#include "core/Selector.hpp"
+#include "dictionary/Selector.hpp"
 #include "core/Types.hpp"
 #include "io/TableFile.hpp"
 

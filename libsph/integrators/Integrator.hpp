@@ -11,7 +11,7 @@
 //       arkode              Arkode.cpp (SUNDIALS explicit adaptive Runge-Kutta)
 //     Which method choices each works with is checked in solver/SolverSettings.cpp.
 
-#include "core/Selector.hpp"
+#include "dictionary/Selector.hpp"
 #include "core/Types.hpp"
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"

@@ -6,7 +6,7 @@
 //     the theories themselves in SlammingTheory.hpp). A shape with no class registered is
 //     reported without coefficients or theory (its force history, impulse, pressures).
 
-#include "core/Selector.hpp"
+#include "dictionary/Selector.hpp"
 #include "core/Types.hpp"
 #include "geometry/Shape.hpp"
 

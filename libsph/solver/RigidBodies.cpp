@@ -6,6 +6,7 @@
 #include "core/Error.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "io/TableFile.hpp"
+#include "solver/MethodCompatibility.hpp"
 
 #include <filesystem>
 
@@ -36,9 +37,7 @@ void RigidBodies<D>::read(const Case& c, FluidSystem<D>& sys, const SymmetryPlan
         const Dictionary motion = body.subDict("motion");
         motions_[k] = makeBodyMotion<D>(motion, {&sys.solid(k), gravity, halvedAxis(sys.solid(k), symmetry, sys.dx())});
         freeBodies_[k] = dynamic_cast<FreeBody<D>*>(motions_[k].get());
-        if (freeBodies_[k] && scheme.predictorCorrector)
-            motion.error("type", "free bodies need the kickDriftKick integrator (system/sphSchemes integrator)");
-        if (motions_[k] && scheme.arkode) motion.error("type", "moving bodies need the kickDriftKick integrator");
+        checkBodyMotion(scheme, motion, freeBodies_[k] != nullptr, motions_[k] != nullptr);
         if (motions_[k] && motions_[k]->turns()) {
             auto& attributes = sys.solid(k).attributes();
             if (!attributes.count("referencePoint") || !attributes.count("displacement"))

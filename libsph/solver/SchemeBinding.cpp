@@ -82,7 +82,7 @@ void Simulation<D>::bindScheme() {
                                      const Real* fluidNormal, const Real* fluidNormalVelocity) {
                     return computeSolidLoads<D, K, PG>(sys_.grid(), start, fluidArrays, sys_.solidCells(k).cellOfParticle(),
                                                        solidArrays(k), solid.data("mass"), sys_.h(),
-                                                       viscous && scheme_.viscosity ? &artificial_ : nullptr,
+                                                       viscous && scheme_.artificial() ? &artificial_ : nullptr,
                                                        // the stress viscosity's walls act through Morris's pair term too
                                                        viscous && scheme_.newtonian() ? &laminar : nullptr,
                                                        reference, impact, fluidNormal, fluidNormalVelocity);
@@ -128,7 +128,7 @@ void Simulation<D>::bindScheme() {
                     computeDensityRate<D, K, DT>(in, diffusion, drho, list, shift);
                 };
                 const bool gas = eos_.gas();
-                if (scheme_.laminar)
+                if (scheme_.laminar())
                     energyRateOf_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, const Real* w, Real* r) {
                         computeEnergyRateOf<D, K, PG, ViscosityType::laminar>(in, list, w, r);
                     };
@@ -136,15 +136,15 @@ void Simulation<D>::bindScheme() {
                     energyRateOf_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, const Real* w, Real* r) {
                         computeEnergyRateOf<D, K, PG, ViscosityType::artificial>(in, list, w, r);
                     };
-                if (scheme_.laminar && gas)
+                if (scheme_.laminar() && gas)
                     acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a, Real* e) {
                         computeAcceleration<D, K, PG, ViscosityType::laminar, true>(in, list, a, e);
                     };
-                else if (scheme_.laminar)
+                else if (scheme_.laminar())
                     acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a, Real*) {
                         computeAcceleration<D, K, PG, ViscosityType::laminar>(in, list, a);
                     };
-                else if (scheme_.stress)
+                else if (scheme_.stress())
                     acceleration_ = [](const RatesInput<D>& in, const NeighbourList<D>& list, Real* a, Real*) {
                         computeAcceleration<D, K, PG, ViscosityType::stress>(in, list, a);
                     };

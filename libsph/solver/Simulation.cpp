@@ -11,6 +11,7 @@
 #include "io/VtpFile.hpp"
 #include "kernels/Kernels.hpp"
 #include "solver/Interrupt.hpp"
+#include "solver/MethodCompatibility.hpp"
 
 #include <omp.h>
 #include <unistd.h>
@@ -35,16 +36,13 @@ template <int D>
 Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     control_ = RunControl::read(c);
     scheme_ = SchemeSettings::read(c);
-    if (control_.removeLeaving && (scheme_.arkode || scheme_.predictorCorrector))
-        fail(c.system("controlDict").string() + ": 'leavingDomain': remove works with the kickDriftKick integrator only "
-             "(system/sphSchemes integrator)");
     const Dictionary properties = Dictionary::read(c.constant("fluidProperties"), "fluidProperties");
     eos_ = EquationOfState::fromProperties(properties);
     gravity_ = properties.vector<D>("gravity");
     if (properties.has("bodyForce")) bodyForce_ = properties.vector<D>("bodyForce");
     nu_ = properties.scalar("nu");
     if (scheme_.newtonian() && nu_ <= 0)
-        properties.error("nu", std::string("the ") + (scheme_.stress ? "stress" : "laminar") +
+        properties.error("nu", std::string("the ") + (scheme_.stress() ? "stress" : "laminar") +
                                    " viscosity of system/sphSchemes needs a kinematic viscosity nu > 0");
 
     sys_ = FluidSystem<D>(c, control_, eos_, scheme_.hdx,
@@ -61,18 +59,13 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         ensureField(fluid, "energyRate", "W/kg", 1, present);
         ensureField(fluid, "energyRateOfAcceleration", "W s^2/(kg m)", 1, present);
         haveAcceleration = haveAcceleration && present;
-        if (!(sys_.solidCount() == 0)) fail(c.constant("fluidProperties").string() + ": the idealGas runs without walls or bodies so far");
-        if (scheme_.arkode || scheme_.predictorCorrector)
-            fail(c.system("sphSchemes").string() + ": 'integrator': only kickDriftKick integrates the energy equation");
-        if (scheme_.shifting) fail(c.system("sphSchemes").string() + ": 'shifting': particle shifting is for liquids (it does not carry the internal energy)");
-        if (scheme_.stress) fail(c.system("sphSchemes").string() + ": 'viscosity': the stress viscosity is for liquids (the energy equation does not carry it)");
     }
-
     auto& attributes = fluid.attributes();
-    if (const auto sym = attributes.find("symmetryPlane"); sym != attributes.end() && sym->second.size() == 2) {
+    const auto sym = attributes.find("symmetryPlane");
+    const bool halved = sym != attributes.end() && sym->second.size() == 2;
+    checkCaseChoices(scheme_, control_, {eos_.gas(), sys_.solidCount() > 0, halved}, c);
+    if (halved)
         symmetry_ = SymmetryPlaneBoundary<D>(static_cast<int>(sym->second[0]), sym->second[1], kernelSupport(scheme_.kernel) * sys_.h());
-        if (scheme_.arkode) fail(c.system("sphSchemes").string() + ": 'integrator': arkode does not support the symmetry plane");
-    }
     bodies_.read(c, sys_, symmetry_, gravity_, scheme_);
     if (scheme_.damping)
         damping_ = DampingZone<D>::setUp(fluid, gravity_, sys_.dx(), sys_.periodic(), symmetry_.axis(), scheme_.dampingWidth,
@@ -89,9 +82,9 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     buildMirrors();
     if (!haveAcceleration) {
         std::vector<Real> unused(fluid.size());
-        if (!scheme_.predictorCorrector) std::swap(unused, fluid.field("densityRate").values);
+        if (!scheme_.predictorCorrector()) std::swap(unused, fluid.field("densityRate").values);
         evaluateDensityRate();  // finds the neighbours; kickDriftKick does not apply the rate
-        if (!scheme_.predictorCorrector) std::swap(unused, fluid.field("densityRate").values);
+        if (!scheme_.predictorCorrector()) std::swap(unused, fluid.field("densityRate").values);
         evaluateAcceleration();
     }
     integrator_ = IntegratorSelector<D>::New(Dictionary::read(c.system("sphSchemes"), "sphSchemes"), "integrator", *this,
@@ -208,8 +201,8 @@ void Simulation<D>::printHeader(const std::string& startName) const {
     std::printf("Scheme: %s kernel, h = %g m (%g dx), c0 = %g m/s, %s viscosity %g, "
                 "density diffusion %s delta %g\n",
                 scheme_.kernel.c_str(), sys_.h(), scheme_.hdx, eos_.c0,
-                scheme_.laminar ? "laminar, nu" : scheme_.stress ? "stress (Liu & Liu), nu" : "artificial, alpha",
-                scheme_.newtonian() ? nu_ : scheme_.viscosity ? scheme_.alpha : 0.0,
+                scheme_.laminar() ? "laminar, nu" : scheme_.stress() ? "stress (Liu & Liu), nu" : "artificial, alpha",
+                scheme_.newtonian() ? nu_ : scheme_.artificial() ? scheme_.alpha : 0.0,
                 scheme_.diffusion == DensityDiffusionType::none ? "none"
                 : scheme_.diffusion == DensityDiffusionType::fourtakas ? "fourtakas"
                 : scheme_.diffusion == DensityDiffusionType::antuono   ? "antuono"
@@ -218,14 +211,14 @@ void Simulation<D>::printHeader(const std::string& startName) const {
     if (!eos_.gas())
         std::printf("Liquid: pressure floor (cavitation) %s; walls: %s\n",
                     eos_.hasFloor() ? (formatNumber(eos_.minimumPressure) + " Pa").c_str() : "none",
-                    scheme_.dynamicWalls ? "dynamic boundary particles"
+                    scheme_.dynamicWalls() ? "dynamic boundary particles"
                     : scheme_.wallImpact ? "adami, contact with the water-hammer pressure of an approach (impact acoustic)"
                                          : "adami (impact none)");
     if (scheme_.shifting)
         std::printf("Particle shifting: fickian, coefficient %g, at most %g dx a step, free surface where div r < %g\n",
                     scheme_.shift.coefficient, scheme_.shift.maxShift, scheme_.shift.surfaceDivergence);
-    std::printf("Integrator: %s\n", scheme_.arkode ? "arkode (SUNDIALS ERKStep, adaptive, order 4)"
-                                     : scheme_.predictorCorrector ? "predictorCorrector (Monaghan)"
+    std::printf("Integrator: %s\n", scheme_.arkode() ? "arkode (SUNDIALS ERKStep, adaptive, order 4)"
+                                     : scheme_.predictorCorrector() ? "predictorCorrector (Monaghan)"
                                                     : "kickDriftKick (Stormer-Verlet)");
     std::printf("Starting from time %s (t = %.9g s) to endTime %g s, writing every %g s\n\n", startName.c_str(), sys_.time(),
                 control_.endTime, control_.writeInterval);
@@ -246,9 +239,9 @@ RatesInput<D> Simulation<D>::ratesInput() {
 template <int D>
 RatesInput<D> Simulation<D>::ratesInput(const FluidArrays<D>& f) {
     RatesInput<D> in{&sys_.grid(), &sys_.fluidCells().start(), &sys_.fluidCells().cellOfParticle(), f, {}, Vec<D>(gravity_ + bodyForce_),
-                     gravity_.norm() > 0 ? Vec<D>(-gravity_.normalized()) : Vec<D>::Zero(), sys_.h(), scheme_.viscosity,
+                     gravity_.norm() > 0 ? Vec<D>(-gravity_.normalized()) : Vec<D>::Zero(), sys_.h(), scheme_.artificial(),
                      artificial_, LaminarViscosity{nu_, sys_.h()}, ViscousStress{nu_}};
-    if (scheme_.stress) in.shearRate = shearRate_.data();
+    if (scheme_.stress()) in.shearRate = shearRate_.data();
     for (std::size_t k = 0; k < sys_.solidCount(); ++k) {
         const ParticleSet& solid = sys_.solid(k);
         // a body whose surface only slides (a lid) does not move: the continuity equation sees
@@ -316,7 +309,7 @@ void Simulation<D>::evaluateDensityRate() {
 template <int D>
 void Simulation<D>::advanceDensity(Real dt) {
     ParticleSet& fluid = sys_.fluid();
-    if (scheme_.dynamicWalls) {
+    if (scheme_.dynamicWalls()) {
         const RatesInput<D> in = ratesInput();
         for (std::size_t k = 0; k < sys_.solidCount(); ++k) dynamicWalls_(in.fluid, k, dt);
     }
@@ -335,14 +328,14 @@ template <int D>
 void Simulation<D>::evaluateAcceleration() {
     RatesInput<D> in = ratesInput();
     double t0 = wallSeconds();
-    if (!scheme_.dynamicWalls) {
+    if (!scheme_.dynamicWalls()) {
         refreshMirrors(SymmetryPlaneBoundary<D>::Of::fluid);  // the fluid's image, which the walls' extrapolation includes
         for (std::size_t k = 0; k < sys_.solidCount(); ++k) wallPressure_(in.fluid, k);
         refreshMirrors(SymmetryPlaneBoundary<D>::Of::solids);  // then the walls' images, with the pressure just extrapolated
     } else {
         refreshMirrors();
     }
-    if (scheme_.stress) {  // the shear rate of every particle first (the walls' velocity is set now)
+    if (scheme_.stress()) {  // the shear rate of every particle first (the walls' velocity is set now)
         shearRate_.resize(in.fluid.n * D * D);
         in.shearRate = shearRate_.data();
         computeShearRate<D>(in, sys_.neighbours(), shearRate_.data());

@@ -1,6 +1,7 @@
 #include "solver/SolverSettings.hpp"
 
 #include "dictionary/Dictionary.hpp"
+#include "solver/MethodCompatibility.hpp"
 
 namespace sph {
 
@@ -14,10 +15,10 @@ SchemeSettings SchemeSettings::read(const Case& c) {
     s.pressureGradient = d.word("pressureGradient") == "squared" ? PressureGradientForm::squared
                                                                   : PressureGradientForm::symmetric;
     const Dictionary viscosity = d.subDict("viscosity");
-    s.viscosity = viscosity.word("type") == "artificial";
-    s.laminar = viscosity.word("type") == "laminar";
-    s.stress = viscosity.word("type") == "stress";
-    if (s.viscosity) {
+    using V = SchemeSettings::Viscosity;
+    const std::string v = viscosity.word("type");
+    s.viscosity = v == "artificial" ? V::artificial : v == "laminar" ? V::laminar : v == "stress" ? V::stress : V::none;
+    if (s.artificial()) {
         s.alpha = viscosity.scalar("alpha");
         s.beta = viscosity.scalar("beta");
     }
@@ -42,24 +43,13 @@ SchemeSettings SchemeSettings::read(const Case& c) {
         if (damping.has("rate")) s.dampingRate = damping.scalar("rate");
     }
     s.noSlip = d.subDict("wallBoundary").word("slip") == "noSlip";
-    s.dynamicWalls = d.subDict("wallBoundary").word("type") == "dynamic";
-    if (!s.dynamicWalls) s.wallImpact = d.subDict("wallBoundary").word("impact") == "acoustic";
-    s.arkode = d.word("integrator") == "arkode";
-    s.predictorCorrector = d.word("integrator") == "predictorCorrector";
-    if (s.predictorCorrector) {
-        if (s.dynamicWalls) d.error("integrator", "predictorCorrector works with the adami wall boundary only");
-        if (s.density != SchemeSettings::Density::continuity)
-            d.error("integrator", "predictorCorrector integrates the continuity density only");
-        if (s.shifting) d.error("shifting", "particle shifting works with the kickDriftKick integrator only");
-    }
+    s.walls = d.subDict("wallBoundary").word("type") == "dynamic" ? SchemeSettings::Walls::dynamic : SchemeSettings::Walls::adami;
+    if (!s.dynamicWalls()) s.wallImpact = d.subDict("wallBoundary").word("impact") == "acoustic";
+    s.integrator = d.word("integrator");
     s.arkodeRelativeTolerance = d.subDict("arkode").scalar("relativeTolerance");
-    if (s.arkode && s.dynamicWalls) d.error("integrator", "arkode works with the adami wall boundary only");
-    if (s.arkode && s.density != SchemeSettings::Density::continuity)
-        d.error("integrator", "arkode integrates the continuity density only");
-    if (s.arkode && s.shifting) d.error("shifting", "particle shifting works with the kickDriftKick integrator only");
-    if (s.arkode && s.damping) d.error("damping", "the damping zone works with the kickDriftKick integrator only");
     s.forceCoefficient = d.subDict("timeStep").scalar("forceCoefficient");
     s.viscousCoefficient = d.subDict("timeStep").scalar("viscousCoefficient");
+    checkSchemeChoices(s, d);
     return s;
 }
 

@@ -20,11 +20,12 @@ struct SchemeSettings {
     Real hdx = 1.3;
     enum class Density { continuity, summation } density = Density::continuity;
     PressureGradientForm pressureGradient = PressureGradientForm::symmetric;
-    bool viscosity = true;  // artificial viscosity
-    bool laminar = false;   // laminar (Morris) viscosity instead
-    bool stress = false;    // or Liu & Liu's viscous stress
+    enum class Viscosity { none, artificial, laminar, stress } viscosity = Viscosity::artificial;
+    bool artificial() const { return viscosity == Viscosity::artificial; }  // Monaghan's
+    bool laminar() const { return viscosity == Viscosity::laminar; }  // Morris's
+    bool stress() const { return viscosity == Viscosity::stress; }  // Liu & Liu's viscous stress
     //- A Newtonian viscosity of nu (laminar or stress): nu > 0 and the viscous time-step condition
-    bool newtonian() const { return laminar || stress; }
+    bool newtonian() const { return laminar() || stress(); }
     Real alpha = 0.02, beta = 0;
     DensityDiffusionType diffusion = DensityDiffusionType::fourtakas;
     Real delta = 0.1;
@@ -36,12 +37,16 @@ struct SchemeSettings {
     std::optional<Real> dampingRate;        // absent: 9 c0 / width
     bool noSlip = true;
     bool wallImpact = false;  // WallImpact's pressure of a particle closing on a wall (adami)
-    bool dynamicWalls = false;  // DBC instead of Adami
+    enum class Walls { adami, dynamic } walls = Walls::adami;
+    bool dynamicWalls() const { return walls == Walls::dynamic; }  // DBC instead of Adami
     Real forceCoefficient = 0.25, viscousCoefficient = 0.125;
-    bool arkode = false;  // the SUNDIALS integrator instead of kick-drift-kick
-    bool predictorCorrector = false;  // Monaghan's predictor-corrector instead of kick-drift-kick
+    //- The integrator (its class: integrators/, by this name)
+    std::string integrator = "kickDriftKick";
+    bool arkode() const { return integrator == "arkode"; }
+    bool predictorCorrector() const { return integrator == "predictorCorrector"; }
     Real arkodeRelativeTolerance = 1e-4;
 
+    //- Reads system/sphSchemes; the rules between its own choices checked (SolverSettings.cpp)
     static SchemeSettings read(const Case& c);
 };
 

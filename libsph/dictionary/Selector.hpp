@@ -6,7 +6,7 @@
 //         const Selector<Base, Args...>::Add<Derived> added("name");
 //     (Derived constructed from Args...), and New(dict, args...) makes the one named by the
 //     dictionary's `type`. The schema (etc/caseDicts) lists the same names; a unit test
-//     (tests/unit/core/selectorTest.cpp) checks that each family's schema choices equal its
+//     (tests/unit/dictionary/selectorTest.cpp) checks that each family's schema choices equal its
 //     registered names, so the two cannot drift.
 
 #include "core/Error.hpp"
