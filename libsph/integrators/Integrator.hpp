@@ -9,7 +9,7 @@
 //       kickDriftKick       KickDriftKick.cpp (the default; Stormer-Verlet)
 //       predictorCorrector  PredictorCorrector.cpp (Monaghan 1989)
 //       arkode              Arkode.cpp (SUNDIALS explicit adaptive Runge-Kutta)
-//     Which method choices each works with is checked in solver/SolverSettings.cpp.
+//     Which method choices each works with is checked in solver/MethodCompatibility.cpp.
 
 #include "dictionary/Selector.hpp"
 #include "core/Types.hpp"

@@ -7,7 +7,7 @@
 //     the bodies moved in two half steps. The half step's rates are the next step's predictor
 //     rates and part of the written state, so a restart continues bit for bit. Stable at
 //     CFL 0.4 (see etc/doc/method.md). Continuity density, Adami walls and prescribed bodies
-//     (solver/SolverSettings.cpp and the bodies' set-up refuse the rest).
+//     (solver/MethodCompatibility.cpp refuses the rest).
 
 #include "core/WallClock.hpp"
 #include "integrators/Integrator.hpp"

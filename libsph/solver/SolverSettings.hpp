@@ -46,7 +46,7 @@ struct SchemeSettings {
     bool predictorCorrector() const { return integrator == "predictorCorrector"; }
     Real arkodeRelativeTolerance = 1e-4;
 
-    //- Reads system/sphSchemes; the rules between its own choices checked (SolverSettings.cpp)
+    //- Reads system/sphSchemes; the rules between its own choices checked (MethodCompatibility.cpp)
     static SchemeSettings read(const Case& c);
 };
 
