@@ -47,6 +47,178 @@ std::ofstream openOutput(const std::filesystem::path& file) {
 
 }  // namespace
 
+namespace {
+
+//- The report's times: first contact t0, the window, the -time ranges
+struct SlamWindow {
+    Real t0, start, end;
+    std::function<bool(Real)> inRanges;
+    bool inWindow(Real t) const { return t >= start - 1e-12 && t <= end + 1e-12; }
+};
+
+//- What the pressure sensors gave: the window-mean profile's peak Cp_max at s = sPeak and its
+//  height zPeak over V tau (where the shape says), the spray root per sample, the highest
+//  single reading
+struct PressureFigures {
+    Real cpMax = NAN, sPeak = NAN, zPeak = NAN;
+    Stats spray;
+    std::size_t sensorCount = 0;
+    Real sensorCpMax = NAN, sensorCpMaxTime = NAN;
+};
+
+//- The pressure profiles of a surfacePressure table: profiles.csv (at the profile times),
+//  sprayRoot.csv, sensors.csv (six sensors spread over the wetted ones) and profileMean.csv
+//  (the window mean in bins of s = x / (V tau), dry sensors as Cp = 0) into folder
+PressureFigures pressureProfiles(const FunctionObjectData& data, const Dictionary& dict, const SlamWindow& w,
+                                 const EntryKinematics& entry, const SlammingReference& reference, Real rho,
+                                 const Vec<2>& referencePoint, Real surface, const std::filesystem::path& folder) {
+    PressureFigures f;
+    const Real t0 = w.t0, windowStart = w.start, windowEnd = w.end;
+    auto inRanges = w.inRanges;
+    auto inWindow = [&](Real t) { return w.inWindow(t); };
+    struct Profile {
+        std::vector<Real> sum;
+        std::vector<long> count;
+    } mean;
+    const Real bin = 0.05;
+    std::vector<Vec<2>> sensors;
+    for (const auto& line : data.header) {
+        double x, y;
+        long k;
+        if (std::sscanf(line.c_str(), " Sensor %ld (%lf %lf)", &k, &x, &y) == 3) sensors.emplace_back(x, y);
+    }
+    f.sensorCount = sensors.size();
+    if (sensors.empty() || data.columns.size() < 2 * sensors.size() + 3)
+        fail(data.source + ": not the output of a 2D surfacePressure function object (sensor list and columns)");
+    // columns: Time, displacement_x, displacement_y, [orientation,] p(0), wet(0), ...
+    const std::size_t P = data.column("p(0)");
+    const bool turns = std::find(data.columns.begin(), data.columns.end(), "orientation") != data.columns.end();
+    const std::size_t angleColumn = turns ? data.column("orientation") : 0;
+    if (data.columns.size() != P + 2 * sensors.size())
+        fail(data.source + ": " + std::to_string(sensors.size()) + " sensors listed but " +
+             std::to_string(data.columns.size() - P) + " pressure and wet columns");
+    for (const auto& row : data.rows)
+        if (turns && row[angleColumn] != 0)
+            fail(data.source + ": the body turns; sphSlamLoads reports on bodies in translation");
+    std::ofstream profiles = openOutput(folder / "profiles.csv"), spray = openOutput(folder / "sprayRoot.csv"),
+                  history = openOutput(folder / "sensors.csv");
+    profiles << "# Cp = p / (0.5 rho V^2) along the body against s = x / zeta (zeta the depth, V tau at constant V) at the profile times\ntime,tau,s,Cp,wet\n";
+    spray << "# the wetted sensor of highest pressure per sample: position, height above the calm surface over the depth zeta (V tau)\n"
+          << "time,tau,x,y,zOverVtau,Cp\n";
+    std::vector<Real> profileTimes;
+    if (dict.has("profileTimes")) {
+        profileTimes = dict.scalarList("profileTimes");
+    } else {
+        for (int k = 1; k <= 4; ++k) profileTimes.push_back(windowStart + (windowEnd - windowStart) * k / 4.0);
+    }
+    std::vector<long> profileRow(profileTimes.size(), -1);
+    for (std::size_t p = 0; p < profileTimes.size(); ++p) {
+        Real best = HUGE_VAL;
+        for (std::size_t r = 0; r < data.rows.size(); ++r)
+            if (std::fabs(data.rows[r][0] - profileTimes[p]) < best) best = std::fabs(data.rows[r][0] - profileTimes[p]), profileRow[p] = r;
+    }
+    // sensors shown in sensors.csv: six spread over those ever wetted
+    std::vector<std::size_t> everWet;
+    for (std::size_t k = 0; k < sensors.size(); ++k)
+        for (const auto& row : data.rows)
+            if (row[P + 1 + 2 * k] > 0) { everWet.push_back(k); break; }
+    std::vector<std::size_t> shown;
+    for (int k = 0; k < 6 && !everWet.empty(); ++k) {
+        const std::size_t pick = everWet[std::min(everWet.size() - 1, std::size_t(k * (everWet.size() - 1) / 5.0 + 0.5))];
+        if (shown.empty() || shown.back() != pick) shown.push_back(pick);
+    }
+    history << "# Cp of selected sensors; sensor k at (x, y) of sphGenerateDict moves with the body\ntime,tau";
+    for (const std::size_t k : shown) history << ",Cp(" << k << ") at (" << sensors[k].x() << " " << sensors[k].y() << ")";
+    history << "\n";
+    std::vector<Real> sprayWindow;
+    for (std::size_t r = 0; r < data.rows.size(); ++r) {
+        const auto& row = data.rows[r];
+        const Real t = row[0], tau = t - t0;
+        if (tau <= 0 || !inRanges(t)) continue;
+        const Real Vt = entry.speed(t), q = 0.5 * rho * Vt * Vt, depth = entry.depth(t);
+        const Vec<2> moved(row[1], row[2]);
+        const Real axis = referencePoint.x() + moved.x();
+        long best = -1;
+        history << t << "," << tau;
+        for (const std::size_t k : shown) history << "," << row[P + 2 * k] / q;
+        history << "\n";
+        for (std::size_t k = 0; k < sensors.size(); ++k) {
+            const Real p = row[P + 2 * k];
+            const bool wet = row[P + 1 + 2 * k] > 0;
+            const Vec<2> x = sensors[k] + moved;
+            const Real s = std::fabs(x.x() - axis) / depth;
+            if (wet && (best < 0 || p > row[P + 2 * best])) best = static_cast<long>(k);
+            if (wet && (std::isnan(f.sensorCpMax) || p / q > f.sensorCpMax)) f.sensorCpMax = p / q, f.sensorCpMaxTime = t;
+            if (inWindow(t)) {
+                const std::size_t b = static_cast<std::size_t>(s / bin);
+                if (b >= mean.sum.size()) mean.sum.resize(b + 1, 0), mean.count.resize(b + 1, 0);
+                mean.sum[b] += wet ? p / q : 0;
+                ++mean.count[b];
+            }
+            for (std::size_t pt = 0; pt < profileTimes.size(); ++pt)
+                if (profileRow[pt] == static_cast<long>(r)) profiles << t << "," << tau << "," << s << "," << p / q << "," << wet << "\n";
+        }
+        if (best >= 0) {
+            const Vec<2> x = sensors[best] + moved;
+            const Real zeta = (x.y() - surface) / depth;
+            spray << t << "," << tau << "," << x.x() << "," << x.y() << "," << zeta << "," << row[P + 2 * best] / q << "\n";
+            if (inWindow(t)) sprayWindow.push_back(zeta);
+        }
+    }
+    f.spray = stats(sprayWindow);
+    std::ofstream meanOut = openOutput(folder / "profileMean.csv");
+    meanOut << "# Cp averaged over the window " << windowStart << " to " << windowEnd
+            << " s in bins of s = x / (V tau) (dry sensors count as 0)\ns,Cp,samples\n";
+    std::size_t peakBin = 0;
+    for (std::size_t b = 0; b < mean.sum.size(); ++b) {
+        if (mean.count[b] == 0) continue;
+        const Real cp = mean.sum[b] / mean.count[b];
+        meanOut << (b + 0.5) * bin << "," << cp << "," << mean.count[b] << "\n";
+        if (std::isnan(f.cpMax) || cp > f.cpMax) f.cpMax = cp, peakBin = b;
+    }
+    if (!std::isnan(f.cpMax)) {
+        f.sPeak = (peakBin + 0.5) * bin;
+        // height of the peak over V tau: the shape's surface at that bin's s, where it says
+        f.zPeak = reference.surfaceHeight(f.sPeak);
+    }
+    return f;
+}
+
+}  // namespace
+
+ForceHistory forceHistory(std::vector<Real> time, std::vector<Real> force, Real t0, const EntryKinematics& entry,
+                          const SlammingReference& reference, Real rho, const std::function<bool(Real)>& inWindow,
+                          std::ostream& out) {
+    ForceHistory h;
+    h.peak = std::max_element(force.begin(), force.end()) - force.begin();
+    for (std::size_t k = 1; k < time.size(); ++k) h.impulse += 0.5 * (force[k] + force[k - 1]) * (time[k] - time[k - 1]);
+    // rise time: from 10% to 90% of the peak on the rising side
+    Real t10 = time.front(), t90 = time[h.peak];
+    for (std::size_t k = h.peak + 1; k-- > 0;)
+        if (force[k] <= 0.9 * force[h.peak]) { t90 = time[k]; break; }
+    for (std::size_t k = h.peak + 1; k-- > 0;)
+        if (force[k] <= 0.1 * force[h.peak]) { t10 = time[k]; break; }
+    h.riseTime = t90 - t10;
+    const bool constant = entry.constantSpeed();
+    out << reference.forceHeader(constant) << "\n";
+    for (std::size_t k = 0; k < time.size(); ++k) {
+        const Real tau = time[k] - t0, Vk = entry.speed(time[k]), depth = entry.depth(time[k]),
+                   dVdt = entry.acceleration(time[k]);
+        const SlammingReference::ForceSample sample = reference.sample(force[k], rho, Vk, dVdt, depth, constant);
+        out << time[k] << "," << tau << "," << force[k];
+        for (const Real x : sample.columns) out << "," << x;
+        out << "\n";
+        if (!std::isnan(sample.coefficient)) h.coefficient.push_back(sample.coefficient);
+        if (!std::isnan(sample.wagner)) h.wagner.push_back(sample.wagner), h.vonKarman.push_back(sample.vonKarman);
+        if (!h.coefficient.empty() && inWindow(time[k])) {
+            h.windowed.push_back(h.coefficient.back());
+            if (!std::isnan(sample.empirical)) h.empiricalWindowed.push_back(sample.empirical);
+        }
+    }
+    h.time = std::move(time), h.force = std::move(force);
+    return h;
+}
+
 std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& options) {
     namespace fs = std::filesystem;
     const Dictionary dict = Dictionary::read(c.system("slamLoadsDict"), "slamLoadsDict");
@@ -113,157 +285,35 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
             dict.error("window", "the window lies outside the recorded time after first contact (" + std::to_string(t0) + " to " +
                                      std::to_string(time.back()) + " s)");
     }
-    auto inWindow = [&](Real t) { return t >= windowStart - 1e-12 && t <= windowEnd + 1e-12; };
+    const SlamWindow window{t0, windowStart, windowEnd, inRanges};
+    auto inWindow = [&](Real t) { return window.inWindow(t); };
 
     const fs::path folder = c.root() / "postProcessing" / "sphSlamLoads" / bodyName;
     fs::create_directories(folder);
     std::vector<Comparison> summary;
 
     // force history and coefficients
-    std::size_t peak = std::max_element(force.begin(), force.end()) - force.begin();
-    Real impulse = 0;
-    for (std::size_t k = 1; k < time.size(); ++k) impulse += 0.5 * (force[k] + force[k - 1]) * (time[k] - time[k - 1]);
-    // rise time: from 10% to 90% of the peak on the rising side
-    Real t10 = time.front(), t90 = time[peak];
-    for (std::size_t k = peak + 1; k-- > 0;)
-        if (force[k] <= 0.9 * force[peak]) { t90 = time[k]; break; }
-    for (std::size_t k = peak + 1; k-- > 0;)
-        if (force[k] <= 0.1 * force[peak]) { t10 = time[k]; break; }
-    std::vector<Real> coefficient, windowed, empiricalWindowed, wagnerForce, vonKarmanForce;
+    ForceHistory history;
     {
         std::ofstream out = openOutput(folder / "force.csv");
-        out << reference->forceHeader(constant) << "\n";
-        for (std::size_t k = 0; k < time.size(); ++k) {
-            const Real tau = time[k] - t0, Vk = entry.speed(time[k]), depth = entry.depth(time[k]),
-                       dVdt = entry.acceleration(time[k]);
-            const SlammingReference::ForceSample sample = reference->sample(force[k], rho, Vk, dVdt, depth, constant);
-            out << time[k] << "," << tau << "," << force[k];
-            for (const Real x : sample.columns) out << "," << x;
-            out << "\n";
-            if (!std::isnan(sample.coefficient)) coefficient.push_back(sample.coefficient);
-            if (!std::isnan(sample.wagner)) wagnerForce.push_back(sample.wagner), vonKarmanForce.push_back(sample.vonKarman);
-            if (!coefficient.empty() && inWindow(time[k])) {
-                windowed.push_back(coefficient.back());
-                if (!std::isnan(sample.empirical)) empiricalWindowed.push_back(sample.empirical);
-            }
-        }
+        history = forceHistory(time, force, t0, entry, *reference, rho, inWindow, out);
     }
+    const std::size_t peak = history.peak;
+    const Real impulse = history.impulse;
+    const std::vector<Real>&coefficient = history.coefficient, &windowed = history.windowed,
+                      &empiricalWindowed = history.empiricalWindowed, &wagnerForce = history.wagner,
+                      &vonKarmanForce = history.vonKarman;
     const Stats cf = stats(windowed);
 
     // surface pressure
-    struct Profile {
-        std::vector<Real> sum;
-        std::vector<long> count;
-    } mean;
-    const Real bin = 0.05;
-    Real cpMax = NAN, sPeak = NAN, zPeak = NAN;
-    Stats sprayStats;
-    std::size_t sensorCount = 0;
-    Real sensorCpMax = NAN, sensorCpMaxTime = NAN;
-    if (dict.has("surfacePressure")) {
-        const FunctionObjectData data = recorded("surfacePressure");
-        std::vector<Vec<2>> sensors;
-        for (const auto& line : data.header) {
-            double x, y;
-            long k;
-            if (std::sscanf(line.c_str(), " Sensor %ld (%lf %lf)", &k, &x, &y) == 3) sensors.emplace_back(x, y);
-        }
-        sensorCount = sensors.size();
-        if (sensors.empty() || data.columns.size() < 2 * sensors.size() + 3)
-            fail(data.source + ": not the output of a 2D surfacePressure function object (sensor list and columns)");
-        // columns: Time, displacement_x, displacement_y, [orientation,] p(0), wet(0), ...
-        const std::size_t P = data.column("p(0)");
-        const bool turns = std::find(data.columns.begin(), data.columns.end(), "orientation") != data.columns.end();
-        const std::size_t angleColumn = turns ? data.column("orientation") : 0;
-        if (data.columns.size() != P + 2 * sensors.size())
-            fail(data.source + ": " + std::to_string(sensors.size()) + " sensors listed but " +
-                 std::to_string(data.columns.size() - P) + " pressure and wet columns");
-        for (const auto& row : data.rows)
-            if (turns && row[angleColumn] != 0)
-                fail(data.source + ": the body turns; sphSlamLoads reports on bodies in translation");
-        std::ofstream profiles = openOutput(folder / "profiles.csv"), spray = openOutput(folder / "sprayRoot.csv"),
-                      history = openOutput(folder / "sensors.csv");
-        profiles << "# Cp = p / (0.5 rho V^2) along the body against s = x / zeta (zeta the depth, V tau at constant V) at the profile times\ntime,tau,s,Cp,wet\n";
-        spray << "# the wetted sensor of highest pressure per sample: position, height above the calm surface over the depth zeta (V tau)\n"
-              << "time,tau,x,y,zOverVtau,Cp\n";
-        std::vector<Real> profileTimes;
-        if (dict.has("profileTimes")) {
-            profileTimes = dict.scalarList("profileTimes");
-        } else {
-            for (int k = 1; k <= 4; ++k) profileTimes.push_back(windowStart + (windowEnd - windowStart) * k / 4.0);
-        }
-        std::vector<long> profileRow(profileTimes.size(), -1);
-        for (std::size_t p = 0; p < profileTimes.size(); ++p) {
-            Real best = HUGE_VAL;
-            for (std::size_t r = 0; r < data.rows.size(); ++r)
-                if (std::fabs(data.rows[r][0] - profileTimes[p]) < best) best = std::fabs(data.rows[r][0] - profileTimes[p]), profileRow[p] = r;
-        }
-        // sensors shown in sensors.csv: six spread over those ever wetted
-        std::vector<std::size_t> everWet;
-        for (std::size_t k = 0; k < sensors.size(); ++k)
-            for (const auto& row : data.rows)
-                if (row[P + 1 + 2 * k] > 0) { everWet.push_back(k); break; }
-        std::vector<std::size_t> shown;
-        for (int k = 0; k < 6 && !everWet.empty(); ++k) {
-            const std::size_t pick = everWet[std::min(everWet.size() - 1, std::size_t(k * (everWet.size() - 1) / 5.0 + 0.5))];
-            if (shown.empty() || shown.back() != pick) shown.push_back(pick);
-        }
-        history << "# Cp of selected sensors; sensor k at (x, y) of sphGenerateDict moves with the body\ntime,tau";
-        for (const std::size_t k : shown) history << ",Cp(" << k << ") at (" << sensors[k].x() << " " << sensors[k].y() << ")";
-        history << "\n";
-        std::vector<Real> sprayWindow;
-        for (std::size_t r = 0; r < data.rows.size(); ++r) {
-            const auto& row = data.rows[r];
-            const Real t = row[0], tau = t - t0;
-            if (tau <= 0 || !inRanges(t)) continue;
-            const Real Vt = entry.speed(t), q = 0.5 * rho * Vt * Vt, depth = entry.depth(t);
-            const Vec<2> moved(row[1], row[2]);
-            const Real axis = body->referencePoint.x() + moved.x();
-            long best = -1;
-            history << t << "," << tau;
-            for (const std::size_t k : shown) history << "," << row[P + 2 * k] / q;
-            history << "\n";
-            for (std::size_t k = 0; k < sensors.size(); ++k) {
-                const Real p = row[P + 2 * k];
-                const bool wet = row[P + 1 + 2 * k] > 0;
-                const Vec<2> x = sensors[k] + moved;
-                const Real s = std::fabs(x.x() - axis) / depth;
-                if (wet && (best < 0 || p > row[P + 2 * best])) best = static_cast<long>(k);
-                if (wet && (std::isnan(sensorCpMax) || p / q > sensorCpMax)) sensorCpMax = p / q, sensorCpMaxTime = t;
-                if (inWindow(t)) {
-                    const std::size_t b = static_cast<std::size_t>(s / bin);
-                    if (b >= mean.sum.size()) mean.sum.resize(b + 1, 0), mean.count.resize(b + 1, 0);
-                    mean.sum[b] += wet ? p / q : 0;
-                    ++mean.count[b];
-                }
-                for (std::size_t pt = 0; pt < profileTimes.size(); ++pt)
-                    if (profileRow[pt] == static_cast<long>(r)) profiles << t << "," << tau << "," << s << "," << p / q << "," << wet << "\n";
-            }
-            if (best >= 0) {
-                const Vec<2> x = sensors[best] + moved;
-                const Real zeta = (x.y() - surface) / depth;
-                spray << t << "," << tau << "," << x.x() << "," << x.y() << "," << zeta << "," << row[P + 2 * best] / q << "\n";
-                if (inWindow(t)) sprayWindow.push_back(zeta);
-            }
-        }
-        sprayStats = stats(sprayWindow);
-        std::ofstream meanOut = openOutput(folder / "profileMean.csv");
-        meanOut << "# Cp averaged over the window " << windowStart << " to " << windowEnd
-                << " s in bins of s = x / (V tau) (dry sensors count as 0)\ns,Cp,samples\n";
-        std::size_t peakBin = 0;
-        for (std::size_t b = 0; b < mean.sum.size(); ++b) {
-            if (mean.count[b] == 0) continue;
-            const Real cp = mean.sum[b] / mean.count[b];
-            meanOut << (b + 0.5) * bin << "," << cp << "," << mean.count[b] << "\n";
-            if (std::isnan(cpMax) || cp > cpMax) cpMax = cp, peakBin = b;
-        }
-        if (!std::isnan(cpMax)) {
-            sPeak = (peakBin + 0.5) * bin;
-            // height of the peak over V tau: the shape's surface at that bin's s, where it says
-            zPeak = reference->surfaceHeight(sPeak);
-        }
-    }
-
+    PressureFigures pressure;
+    if (dict.has("surfacePressure"))
+        pressure = pressureProfiles(recorded("surfacePressure"), dict, window, entry, *reference, rho, body->referencePoint,
+                                    surface, folder);
+    const Real cpMax = pressure.cpMax, sPeak = pressure.sPeak, zPeak = pressure.zPeak;
+    const Stats& sprayStats = pressure.spray;
+    const std::size_t sensorCount = pressure.sensorCount;
+    const Real sensorCpMax = pressure.sensorCpMax, sensorCpMaxTime = pressure.sensorCpMaxTime;
     // summary
     auto add = [&](const std::string& quantity, Real value, const std::string& reference, Real referenceValue) {
         summary.push_back({quantity, value, reference, referenceValue});
@@ -315,7 +365,7 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
                   time.size(), time.front(), time.back(), windowStart, windowEnd, windowStart - t0, windowEnd - t0);
     text << line;
     std::snprintf(line, sizeof line, "Peak force %.6g N/m at t = %.6g s; impulse %.6g N s/m; rise time (10%%-90%%) %.3g s\n",
-                  force[peak], time[peak], impulse, t90 - t10);
+                  force[peak], time[peak], impulse, history.riseTime);
     text << line;
     if (!coefficient.empty()) {
         std::snprintf(line, sizeof line, "%s over the window: mean %.4g, standard deviation %.3g (%zu samples)\n",

@@ -21,6 +21,11 @@
 
 #include "case/Case.hpp"
 #include "core/Types.hpp"
+#include "postProcessing/EntryKinematics.hpp"
+#include "postProcessing/SlammingReference.hpp"
+
+#include <functional>
+#include <ostream>
 
 #include <optional>
 #include <string>
@@ -32,6 +37,22 @@ struct SlamLoadsOptions {
     bool latestRunOnly = false;
     std::string timeRanges;  // -time: only samples within these ranges ("" - all)
 };
+
+//- The force history after first contact t0 (force against the motion, the whole body's),
+//  sample by sample: its shape's coefficient and the momentum theories' forces where the
+//  shape has them (SlammingReference), the coefficients over the window, the peak, the
+//  impulse (trapezoidal) and the 10%-90% rise time before the peak
+struct ForceHistory {
+    std::vector<Real> time, force;
+    std::vector<Real> coefficient, wagner, vonKarman;  // per sample (empty: the shape has none)
+    std::vector<Real> windowed, empiricalWindowed;  // the coefficient, the empirical one, in the window
+    std::size_t peak = 0;
+    Real impulse = 0, riseTime = 0;
+};
+//- csv: force.csv's header and rows are written to it
+ForceHistory forceHistory(std::vector<Real> time, std::vector<Real> force, Real t0, const EntryKinematics& entry,
+                          const SlammingReference& reference, Real rho, const std::function<bool(Real)>& inWindow,
+                          std::ostream& csv);
 
 //- Run the analysis of system/slamLoadsDict; returns the output folder
 std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& options);

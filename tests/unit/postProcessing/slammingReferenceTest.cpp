@@ -4,10 +4,13 @@
 #include "geometry/Box.hpp"
 #include "geometry/Circle.hpp"
 #include "geometry/Polygon.hpp"
+#include "postProcessing/SlamLoads.hpp"
 #include "postProcessing/SlammingReference.hpp"
 #include "postProcessing/SlammingTheory.hpp"
 
 #include <gtest/gtest.h>
+
+#include <sstream>
 
 using namespace sph;
 
@@ -72,4 +75,28 @@ TEST(slammingReference, aShapeWithoutTheoryIsReportedWithoutCoefficients) {
     EXPECT_TRUE(s.columns.empty());
     EXPECT_TRUE(r->compare({}).empty());
     EXPECT_EQ(r->coefficientLabel(true), "");
+}
+
+TEST(slamLoads, forceHistoryOfAWedgeAtConstantSpeed) {
+    // F = C rho V^3 tau at V = 5 m/s: C_F is C at every sample, the impulse C rho V^3 T^2 / 2
+    const Polygon shape = wedge(30);
+    const auto r = slammingReferenceFor(shape);
+    const Real rho = 1000, V = 5, C = 14.139;
+    const EntryKinematics entry("constantVelocity", {0, 1}, {V, V}, {0, 0}, {0, V}, true, "test");
+    std::vector<Real> t, F;
+    for (int k = 1; k <= 100; ++k) t.push_back(1e-4 * k), F.push_back(C * rho * V * V * V * t.back());
+    std::ostringstream csv;
+    const ForceHistory h = forceHistory(t, F, 0, entry, *r, rho, [](Real x) { return x >= 5e-3; }, csv);
+    ASSERT_EQ(h.coefficient.size(), 100u);
+    for (const Real c : h.coefficient) EXPECT_NEAR(c, C, 1e-9);
+    EXPECT_EQ(h.windowed.size(), 51u);  // 5 ms to 10 ms
+    EXPECT_EQ(h.peak, 99u);
+    EXPECT_NEAR(h.impulse, C * rho * V * V * V * (1e-2 * 1e-2 - 1e-4 * 1e-4) / 2, 1e-9);
+    EXPECT_NEAR(h.riseTime, 8e-3, 1.01e-4);  // 10% to 90% of the peak: 1 to 9 ms, to a sample
+    EXPECT_NEAR(h.wagner[0], slamming::wagnerWedgeCF(M_PI / 6) * rho * V * V * V * 1e-4, 1e-6);
+    std::istringstream lines(csv.str());
+    std::string line;
+    int count = 0;
+    while (std::getline(lines, line)) ++count;
+    EXPECT_EQ(count, 102);  // the comment, the column names, one row per sample
 }
