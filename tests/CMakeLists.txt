@@ -40,6 +40,11 @@ add_test(NAME paraviewSnapshot
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/paraviewSnapshot.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(paraviewSnapshot PROPERTIES SKIP_RETURN_CODE 77)
 
+# The C++ sources are as .clang-format lays them out (skipped where clang-format is absent)
+add_test(NAME codeFormatted
+         COMMAND sh -c "command -v clang-format > /dev/null || exit 77; cd '${PROJECT_SOURCE_DIR}' && git ls-files 'libsph/*.hpp' 'libsph/*.cpp' 'applications/*.cpp' 'tests/*.cpp' 'tests/*.hpp' | xargs clang-format --dry-run -Werror && echo formatted")
+set_tests_properties(codeFormatted PROPERTIES SKIP_RETURN_CODE 77)
+
 # etc/doc/dictionaries.md is exactly what sphDictionaryDoc prints from the schemas
 add_test(NAME dictionaryReferenceUpToDate
          COMMAND sh -c "SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphDictionaryDoc' | diff -u '${PROJECT_SOURCE_DIR}/etc/doc/dictionaries.md' - && echo up to date")

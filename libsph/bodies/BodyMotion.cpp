@@ -108,17 +108,19 @@ struct PrescribedMotions {
     using Context = const BodyMotionContext<D>&;
     PrescribedMotions() {
         typename S::Register("fixed", [](const Dictionary&, Context) { return std::unique_ptr<BodyMotion<D>>(); });
-        typename S::Register("constantVelocity", [](const Dictionary& motion, Context) -> std::unique_ptr<BodyMotion<D>> {
-            return std::make_unique<ConstantVelocity<D>>(motion.vector<D>("velocity"));
-        });
-        typename S::Register("surfaceVelocity", [](const Dictionary& motion, Context) -> std::unique_ptr<BodyMotion<D>> {
-            Vec<D> lo = Vec<D>::Constant(-HUGE_VAL), hi = Vec<D>::Constant(HUGE_VAL);
-            if (motion.has("slidingPart")) {
-                const Dictionary part = motion.subDict("slidingPart");
-                lo = part.vector<D>("min"), hi = part.vector<D>("max");
-            }
-            return std::make_unique<SurfaceVelocity<D>>(motion.vector<D>("velocity"), lo, hi);
-        });
+        typename S::Register("constantVelocity",
+                             [](const Dictionary& motion, Context) -> std::unique_ptr<BodyMotion<D>> {
+                                 return std::make_unique<ConstantVelocity<D>>(motion.vector<D>("velocity"));
+                             });
+        typename S::Register("surfaceVelocity",
+                             [](const Dictionary& motion, Context) -> std::unique_ptr<BodyMotion<D>> {
+                                 Vec<D> lo = Vec<D>::Constant(-HUGE_VAL), hi = Vec<D>::Constant(HUGE_VAL);
+                                 if (motion.has("slidingPart")) {
+                                     const Dictionary part = motion.subDict("slidingPart");
+                                     lo = part.vector<D>("min"), hi = part.vector<D>("max");
+                                 }
+                                 return std::make_unique<SurfaceVelocity<D>>(motion.vector<D>("velocity"), lo, hi);
+                             });
         typename S::Register("velocityTable", [](const Dictionary& motion, Context) -> std::unique_ptr<BodyMotion<D>> {
             const std::vector<Real> t = motion.scalarList("times");
             const std::vector<Vec<D>> v = motion.vectorList<D>("velocities");
@@ -127,7 +129,8 @@ struct PrescribedMotions {
                 motion.error("velocities", "expected one velocity per time (" + std::to_string(t.size()) + "), found " +
                                                std::to_string(v.size()));
             for (std::size_t k = 1; k < t.size(); ++k)
-                if (!(t[k] > t[k - 1])) motion.error("times", "the times must increase (row " + std::to_string(k) + ")");
+                if (!(t[k] > t[k - 1]))
+                    motion.error("times", "the times must increase (row " + std::to_string(k) + ")");
             return std::make_unique<VelocityTable<D>>(t, v);
         });
         typename S::Register("sinusoidal", [](const Dictionary& motion, Context) -> std::unique_ptr<BodyMotion<D>> {
@@ -163,7 +166,6 @@ std::unique_ptr<BodyMotion<D>> makeBodyMotion(const Dictionary& motion, const Bo
                                                        turn.scalar("phase") * degree);
     return m;
 }
-
 
 template std::unique_ptr<BodyMotion<1>> makeBodyMotion<1>(const Dictionary&, const BodyMotionContext<1>&);
 template std::unique_ptr<BodyMotion<2>> makeBodyMotion<2>(const Dictionary&, const BodyMotionContext<2>&);

@@ -65,14 +65,17 @@ public:
     //  acceleration at t, and the turn from t0 to t1 (about the reference point after the
     //  step's displacement): the prescribed rotation's, or a free body's (FreeBody.hpp)
     virtual bool turns() const { return rotation != nullptr; }
-    virtual AxialVector<D> angularVelocity(Real t) const { return rotation ? about(rotation->rate(t)) : AxialVector<D>::Zero(); }
+    virtual AxialVector<D> angularVelocity(Real t) const {
+        return rotation ? about(rotation->rate(t)) : AxialVector<D>::Zero();
+    }
     virtual AxialVector<D> angularAcceleration(Real t) const {
         return rotation ? about(rotation->acceleration(t)) : AxialVector<D>::Zero();
     }
     virtual Rotation<D> turn(Real t0, Real t1) const {
         if (rotation) {
             if constexpr (D == 2) return planeRotation(rotation->angle(t0, t1));
-            if constexpr (D == 3) return Eigen::AngleAxis<Real>(rotation->angle(t0, t1), rotationAxis).toRotationMatrix();
+            if constexpr (D == 3)
+                return Eigen::AngleAxis<Real>(rotation->angle(t0, t1), rotationAxis).toRotationMatrix();
         }
         (void)t0, (void)t1;
         return Rotation<D>::Identity();
@@ -81,8 +84,10 @@ public:
 private:
     //- A rate about the rotation's axis as an axial vector
     AxialVector<D> about(Real rate) const {
-        if constexpr (D == 3) return rate * rotationAxis;
-        else return AxialVector<D>::Constant(rate);
+        if constexpr (D == 3)
+            return rate * rotationAxis;
+        else
+            return AxialVector<D>::Constant(rate);
     }
 };
 

@@ -53,25 +53,30 @@ FreeBody<D>::FreeBody(const Dictionary& motion, const ParticleSet& body, const V
         }
         for (int d = 0; D == 3 && d < 3; ++d)
             if (dof == std::string("rotation") + "XYZ"[d]) {
-                if (rotationAxis_ >= 0) motion.error("freeMotion", "a 3D body turns about one fixed axis or freely about all three");
+                if (rotationAxis_ >= 0)
+                    motion.error("freeMotion", "a 3D body turns about one fixed axis or freely about all three");
                 rotationAxis_ = d, freeRotation_ = known = true;
             }
         if (!known)
             motion.error("freeMotion", "unknown degree of freedom '" + dof + "' (expected " +
-                                           (D == 1 ? "x" : D == 2 ? "x, y or rotation"
-                                                              : "x, y, z, rotation, or one of rotationX, rotationY, rotationZ") + ")");
+                                           (D == 1   ? "x"
+                                            : D == 2 ? "x, y or rotation"
+                                                     : "x, y, z, rotation, or one of rotationX, rotationY, rotationZ") +
+                                           ")");
     }
     if (rotationAxis_ >= 0 && std::count(dofs.begin(), dofs.end(), "rotation"))
-        motion.error("freeMotion", "rotation (about all three axes) and " + std::string("rotation") + "XYZ"[rotationAxis_] +
-                                       " (about one) exclude each other");
+        motion.error("freeMotion", "rotation (about all three axes) and " + std::string("rotation") +
+                                       "XYZ"[rotationAxis_] + " (about one) exclude each other");
     if (freeRotation_) readInertia(motion);
     if (halvedAxis_ >= 0) {
         if (freeAxis_[halvedAxis_])
-            motion.error("freeMotion", std::string("the symmetry plane cuts body '") + body.name() + "': it cannot move across it (" +
-                                           axisNames[halvedAxis_] + ")");
+            motion.error("freeMotion", std::string("the symmetry plane cuts body '") + body.name() +
+                                           "': it cannot move across it (" + axisNames[halvedAxis_] + ")");
         if (freeRotation_ && rotationAxis_ != halvedAxis_)
-            motion.error("freeMotion", std::string("the symmetry plane cuts body '") + body.name() + "': it can turn only about the "
-                                           "plane's normal (3D: rotation" + "XYZ"[halvedAxis_] + ")");
+            motion.error("freeMotion", std::string("the symmetry plane cuts body '") + body.name() +
+                                           "': it can turn only about the "
+                                           "plane's normal (3D: rotation" +
+                                           "XYZ"[halvedAxis_] + ")");
     }
     if (motion.boolean("gravity")) gravity_ = gravity;
     if (motion.has("externalForce")) external_ = motion.vector<D>("externalForce");
@@ -91,8 +96,10 @@ FreeBody<D>::FreeBody(const Dictionary& motion, const ParticleSet& body, const V
         if (static_cast<int>(o.size()) != static_cast<int>(unturnedOrientation<D>().size()))
             fail("body '" + body.name() + "': its orientation attribute has " + std::to_string(o.size()) +
                  " values, expected " + std::to_string(unturnedOrientation<D>().size()));
-        if constexpr (D == 3) q_ = Eigen::Quaternion<Real>(o[0], o[1], o[2], o[3]).normalized();
-        else theta_ = o[0];
+        if constexpr (D == 3)
+            q_ = Eigen::Quaternion<Real>(o[0], o[1], o[2], o[3]).normalized();
+        else
+            theta_ = o[0];
     }
     const Vec<D> reference = attribute<D>(body, "referencePoint");
     if (attributes.count("centreOfMass")) {  // a restarted run: the state the last one wrote
@@ -107,10 +114,11 @@ FreeBody<D>::FreeBody(const Dictionary& motion, const ParticleSet& body, const V
         v_ = motion.vector<D>("velocity");
         for (int d = 0; d < D; ++d)
             if (!freeAxis_[d] && v_[d] != 0)
-                motion.error("velocity", std::string("the body is held along ") + axisNames[d] + " (freeMotion): its velocity there must be 0");
+                motion.error("velocity", std::string("the body is held along ") + axisNames[d] +
+                                             " (freeMotion): its velocity there must be 0");
         const Real degree = M_PI / 180;
         if (D == 3 && motion.isList("angularVelocity")) {
-            omega_ = motion.vector<D == 3 ? 3 : 1>("angularVelocity") * degree;
+            omega_ = motion.vector < D == 3 ? 3 : 1 > ("angularVelocity") * degree;
         } else if (motion.isList("angularVelocity")) {
             motion.error("angularVelocity", "expected a number (the rate about z) in 2D");
         } else {
@@ -118,16 +126,20 @@ FreeBody<D>::FreeBody(const Dictionary& motion, const ParticleSet& body, const V
             if (D == 3 && rate != 0) motion.error("angularVelocity", "expected a vector [x, y, z] in 3D");
             omega_ = AxialVector<D>::Constant(D == 3 ? 0 : rate * degree);
         }
-        if (!freeRotation_ && omega_.norm() != 0) motion.error("angularVelocity", "the body is held from turning (freeMotion): expected 0");
+        if (!freeRotation_ && omega_.norm() != 0)
+            motion.error("angularVelocity", "the body is held from turning (freeMotion): expected 0");
         if constexpr (D == 3)
-            if (rotationAxis_ >= 0 && (omega_ - omega_[rotationAxis_] * AxialVector<D>::Unit(rotationAxis_)).norm() != 0)
+            if (rotationAxis_ >= 0 &&
+                (omega_ - omega_[rotationAxis_] * AxialVector<D>::Unit(rotationAxis_)).norm() != 0)
                 motion.error("angularVelocity", std::string("the body turns about ") + "xyz"[rotationAxis_] +
                                                     " only (freeMotion): the other components must be 0");
     }
     // reference point - centre of mass as generated: kept by a restarted run (recomputing it
     // from the turned state would differ by round-off, and the restart would not be exact)
-    if (attributes.count("generatedArm")) generatedArm_ = attribute<D>(body, "generatedArm");
-    else generatedArm_ = orientation().transpose() * (reference - c_);
+    if (attributes.count("generatedArm"))
+        generatedArm_ = attribute<D>(body, "generatedArm");
+    else
+        generatedArm_ = orientation().transpose() * (reference - c_);
 }
 
 template <int D>
@@ -135,14 +147,17 @@ FreeBody<D>::~FreeBody() = default;
 
 template <int D>
 void FreeBody<D>::readInertia(const Dictionary& motion) {
-    if (!motion.has("momentOfInertia")) motion.error("momentOfInertia", "a body free to turn needs its moment of inertia");
+    if (!motion.has("momentOfInertia"))
+        motion.error("momentOfInertia", "a body free to turn needs its moment of inertia");
     if constexpr (D == 3) {
         if (!motion.isList("momentOfInertia"))
-            motion.error("momentOfInertia", "expected the inertia tensor in 3D: [Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Iyz, Ixz]");
+            motion.error("momentOfInertia",
+                         "expected the inertia tensor in 3D: [Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Iyz, Ixz]");
         const std::vector<Real> I = motion.scalarList("momentOfInertia");
         if (I.size() != 3 && I.size() != 6)
-            motion.error("momentOfInertia", "expected 3 values [Ixx, Iyy, Izz] or 6 [Ixx, Iyy, Izz, Ixy, Iyz, Ixz], found " +
-                                                std::to_string(I.size()));
+            motion.error("momentOfInertia",
+                         "expected 3 values [Ixx, Iyy, Izz] or 6 [Ixx, Iyy, Izz, Ixy, Iyz, Ixz], found " +
+                             std::to_string(I.size()));
         inertiaTensor_.setZero();
         for (int d = 0; d < 3; ++d) inertiaTensor_(d, d) = I[d];
         if (I.size() == 6) {
@@ -155,9 +170,10 @@ void FreeBody<D>::readInertia(const Dictionary& motion) {
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Real, 3, 3>> principal(inertiaTensor_);
         const auto p = principal.eigenvalues();  // ascending
         if (p[0] <= 0 || p[0] + p[1] < p[2] * (1 - 1e-6))
-            motion.error("momentOfInertia", "not the inertia tensor of a rigid body: principal moments " + std::to_string(p[0]) +
-                                                ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) +
-                                                " (expected all positive, the two smaller adding up to the largest or more)");
+            motion.error("momentOfInertia",
+                         "not the inertia tensor of a rigid body: principal moments " + std::to_string(p[0]) + ", " +
+                             std::to_string(p[1]) + ", " + std::to_string(p[2]) +
+                             " (expected all positive, the two smaller adding up to the largest or more)");
         inverseInertia_ = inertiaTensor_.inverse();
     } else {
         if (motion.isList("momentOfInertia")) motion.error("momentOfInertia", "expected a number (about z) in 2D");
@@ -168,9 +184,12 @@ void FreeBody<D>::readInertia(const Dictionary& motion) {
 
 template <int D>
 Rotation<D> FreeBody<D>::orientation() const {
-    if constexpr (D == 3) return q_.toRotationMatrix();
-    else if constexpr (D == 2) return planeRotation(theta_);
-    else return Rotation<D>::Identity();
+    if constexpr (D == 3)
+        return q_.toRotationMatrix();
+    else if constexpr (D == 2)
+        return planeRotation(theta_);
+    else
+        return Rotation<D>::Identity();
 }
 
 template <int D>
@@ -195,7 +214,8 @@ AxialVector<D> FreeBody<D>::wholeFluidMoment() const {
 template <int D>
 Vec<D> FreeBody<D>::centreAcceleration(const Vec<D>& c, const Vec<D>& v) const {
     Vec<D> a = (wholeFluidForce() + mass_ * gravity_ + external_ - stiffness_.cwiseProduct(c - anchor_) -
-                damping_.cwiseProduct(v)) / mass_;
+                damping_.cwiseProduct(v)) /
+               mass_;
     for (int d = 0; d < D; ++d)
         if (!freeAxis_[d]) a[d] = 0;
     return a;
@@ -210,7 +230,8 @@ AxialVector<D> FreeBody<D>::angularAccelerationAt(const Rotation<D>& R, const Ax
         // omega x (I_w omega) having no part along e when omega is along it
         const Eigen::Matrix<Real, 3, 3> Iw = R * inertiaTensor_ * R.transpose();
         if (rotationAxis_ >= 0)
-            return AxialVector<D>::Unit(rotationAxis_) * (wholeFluidMoment()[rotationAxis_] / Iw(rotationAxis_, rotationAxis_));
+            return AxialVector<D>::Unit(rotationAxis_) *
+                   (wholeFluidMoment()[rotationAxis_] / Iw(rotationAxis_, rotationAxis_));
         return R * inverseInertia_ * R.transpose() * (wholeFluidMoment() - omega.cross(Iw * omega));
     } else {
         (void)R, (void)omega;
@@ -231,8 +252,8 @@ void FreeBody<D>::rates(double, const double* y, double* dydt) const {
     const double* turn = y + 2 * D;
     if constexpr (D == 3) {
         // dq/dt = (0, omega) q / 2 (omega in the fixed axes); domega/dt from Euler's equations
-        const Eigen::Quaternion<Real> q(static_cast<Real>(turn[0]), static_cast<Real>(turn[1]), static_cast<Real>(turn[2]),
-                                        static_cast<Real>(turn[3]));
+        const Eigen::Quaternion<Real> q(static_cast<Real>(turn[0]), static_cast<Real>(turn[1]),
+                                        static_cast<Real>(turn[2]), static_cast<Real>(turn[3]));
         const AxialVector<D> omega(static_cast<Real>(turn[4]), static_cast<Real>(turn[5]), static_cast<Real>(turn[6]));
         const Eigen::Quaternion<Real> qDot = Eigen::Quaternion<Real>(0, omega.x(), omega.y(), omega.z()) * q;
         const AxialVector<D> alpha = angularAccelerationAt(q.normalized().toRotationMatrix(), omega);
@@ -242,7 +263,8 @@ void FreeBody<D>::rates(double, const double* y, double* dydt) const {
     } else {
         // 2D: alpha = M / I, whatever the angle and rate
         turnRate[0] = freeRotation_ ? turn[1] : 0;
-        turnRate[1] = angularAccelerationAt(Rotation<D>::Identity(), AxialVector<D>::Constant(static_cast<Real>(turn[1])))[0];
+        turnRate[1] =
+            angularAccelerationAt(Rotation<D>::Identity(), AxialVector<D>::Constant(static_cast<Real>(turn[1])))[0];
     }
 }
 
@@ -288,8 +310,9 @@ void FreeBody<D>::advance(Real t0, Real t1) {
         ode_->restart(t0, y);
     } else {
         const std::vector<double> absolute(size, 1e-12);
-        ode_ = std::make_unique<ArkodeIntegrator>(size, y, absolute.data(), relativeTolerance_, t0,
-                                                  [this](double t, const double* state, double* rate) { rates(t, state, rate); });
+        ode_ = std::make_unique<ArkodeIntegrator>(
+            size, y, absolute.data(), relativeTolerance_, t0,
+            [this](double t, const double* state, double* rate) { rates(t, state, rate); });
     }
     const Vec<D> c0 = c_;
     const Rotation<D> R0 = orientation();
@@ -297,8 +320,10 @@ void FreeBody<D>::advance(Real t0, Real t1) {
     [[maybe_unused]] const Real theta0 = theta_;  // 2D: the turn as the angle's change
     ode_->advanceTo(t1);
     unpack(ode_->state());
-    if constexpr (D == 2) lastTurn_ = planeRotation(theta_ - theta0);
-    else lastTurn_ = orientation() * R0.transpose();
+    if constexpr (D == 2)
+        lastTurn_ = planeRotation(theta_ - theta0);
+    else
+        lastTurn_ = orientation() * R0.transpose();
     // the reference point's move, from c0 + arm0 to c + turn arm0; the solver then turns
     // the particles about the moved reference point by the same turn, which together is the
     // rigid motion about the centre of mass
@@ -333,8 +358,10 @@ void FreeBody<D>::storeState(ParticleSet& body) const {
     a["fluidMoment"] = values(fluidMoment_);
     a["generatedArm"] = values(generatedArm_);
     if (freeRotation_) {  // the integrator's orientation (the particles' sum of turns differs by round-off)
-        if constexpr (D == 3) a["orientation"] = {q_.w(), q_.x(), q_.y(), q_.z()};
-        else if constexpr (D == 2) a["orientation"] = {theta_};
+        if constexpr (D == 3)
+            a["orientation"] = {q_.w(), q_.x(), q_.y(), q_.z()};
+        else if constexpr (D == 2)
+            a["orientation"] = {theta_};
     }
 }
 
@@ -344,9 +371,10 @@ void FreeBody<D>::openRecord(TableFile table) {
     out_->precision(12);
     const char* axis[] = {"x", "y", "z"};
     if (D == 3)
-        *out_ << "# Free body: centre of mass c, velocity v, acceleration a, fluid force F, orientation q (unit quaternion"
-                 " w x y z, turned since generation), angular velocity omega [rad/s], angular acceleration alpha,"
-                 " fluid moment M about c (on the whole body)\n# Time";
+        *out_
+            << "# Free body: centre of mass c, velocity v, acceleration a, fluid force F, orientation q (unit quaternion"
+               " w x y z, turned since generation), angular velocity omega [rad/s], angular acceleration alpha,"
+               " fluid moment M about c (on the whole body)\n# Time";
     else
         *out_ << "# Free body: centre of mass c, angle theta [rad], velocity v, rate omega [rad/s], acceleration a,"
                  " angular acceleration alpha, fluid force F and moment M about c (on the whole body)\n# Time";

@@ -52,7 +52,7 @@ public:
     FreeBody(const Dictionary& motion, const ParticleSet& body, const Vec<D>& gravity, int halvedAxis);
     ~FreeBody() override;
 
-    Vec<D> velocity(Real t) const override;      // of the reference point, at the state's time
+    Vec<D> velocity(Real t) const override;  // of the reference point, at the state's time
     Vec<D> acceleration(Real t) const override;  // of the reference point
     Vec<D> displacement(Real t0, Real t1) const override;  // of the reference point over the last advance
     bool turns() const override { return freeRotation_; }
@@ -98,7 +98,8 @@ private:
     void unpack(const double* y);
 
     Real mass_ = 1, inertia_ = 0;  // inertia_: 2D
-    Eigen::Matrix<Real, 3, 3> inertiaTensor_ = Eigen::Matrix<Real, 3, 3>::Identity(), inverseInertia_ = inertiaTensor_;  // 3D, generated axes
+    Eigen::Matrix<Real, 3, 3> inertiaTensor_ = Eigen::Matrix<Real, 3, 3>::Identity(),
+                              inverseInertia_ = inertiaTensor_;  // 3D, generated axes
     std::array<bool, D> freeAxis_{};
     bool freeRotation_ = false;
     int rotationAxis_ = -1;  // 3D: the one fixed axis turned about (rotationX/Y/Z), or -1 (all three, or none)

@@ -26,17 +26,23 @@ using Rotation = Eigen::Matrix<Real, D, D>;
 //- omega x r (zero in 1D)
 template <int D>
 Vec<D> cross(const AxialVector<D>& omega, const Vec<D>& r) {
-    if constexpr (D == 2) return Vec<D>(-omega[0] * r.y(), omega[0] * r.x());
-    else if constexpr (D == 3) return omega.cross(r);
-    else return Vec<D>::Zero();
+    if constexpr (D == 2)
+        return Vec<D>(-omega[0] * r.y(), omega[0] * r.x());
+    else if constexpr (D == 3)
+        return omega.cross(r);
+    else
+        return Vec<D>::Zero();
 }
 
 //- r x F (zero in 1D)
 template <int D>
 AxialVector<D> moment(const Vec<D>& r, const Vec<D>& force) {
-    if constexpr (D == 2) return AxialVector<D>(r.x() * force.y() - r.y() * force.x());
-    else if constexpr (D == 3) return r.cross(force);
-    else return AxialVector<D>::Zero();
+    if constexpr (D == 2)
+        return AxialVector<D>(r.x() * force.y() - r.y() * force.x());
+    else if constexpr (D == 3)
+        return r.cross(force);
+    else
+        return AxialVector<D>::Zero();
 }
 
 //- The acceleration of a point at r from the turning point: alpha x r + omega x (omega x r)
@@ -56,8 +62,10 @@ inline Rotation<2> planeRotation(Real angle) {
 //- The orientation attribute of a body that has not turned
 template <int D>
 std::vector<Real> unturnedOrientation() {
-    if constexpr (D == 3) return {1, 0, 0, 0};
-    else return {0};
+    if constexpr (D == 3)
+        return {1, 0, 0, 0};
+    else
+        return {0};
 }
 
 //- The rotation an orientation attribute holds

@@ -34,8 +34,9 @@ void extrapolateWallPressure(const CellGrid<D>& grid, const std::vector<Label>& 
 #pragma omp parallel for schedule(static)
     for (std::size_t w = 0; w < wall.n; ++w) {
         const Eigen::Map<const Vec<D>> xw(wall.x + w * D);
-        const Vec<D> g = gravity - (wall.particleAcceleration ? Vec<D>(Eigen::Map<const Vec<D>>(wall.particleAcceleration + w * D))
-                                                              : wall.acceleration);
+        const Vec<D> g =
+            gravity - (wall.particleAcceleration ? Vec<D>(Eigen::Map<const Vec<D>>(wall.particleAcceleration + w * D))
+                                                 : wall.acceleration);
         Real sumW = 0, sumPW = 0;
         Vec<D> sumRhoRW = Vec<D>::Zero(), sumVW = Vec<D>::Zero();
         auto gather = [&](const std::vector<Label>& start, const FluidArrays<D>& from) {

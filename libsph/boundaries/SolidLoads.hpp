@@ -23,7 +23,7 @@ namespace sph {
 template <int D>
 struct SolidLoads {
     Vec<D> pressureForce = Vec<D>::Zero(), viscousForce = Vec<D>::Zero();
-    Eigen::Matrix<Real, D == 3 ? 3 : 1, 1> moment = Eigen::Matrix<Real, D == 3 ? 3 : 1, 1>::Zero();
+    Eigen::Matrix<Real, D == 3 ? 3 : 1, 1> moment = Eigen::Matrix < Real, D == 3 ? 3 : 1, 1 > ::Zero();
 };
 
 template <int D, class Kernel, PressureGradientForm PG>
@@ -59,8 +59,8 @@ SolidLoads<D> computeSolidLoads(const CellGrid<D>& grid, const std::vector<Label
                 if (viscosity) fv += (mm * viscosity->template pi<D>(vfb, r, r2, fluid.rho[f], solid.rho[b])) * gradW;
                 // the laminar term's acceleration of f, times m_f, is minus the force on the body
                 if (laminar)
-                    fv -= fluid.m[f] * laminar->template acceleration<D>(solidMass[b], fluid.rho[f], solid.rho[b], r, r2,
-                                                                         gradW, vfb);
+                    fv -= fluid.m[f] * laminar->template acceleration<D>(solidMass[b], fluid.rho[f], solid.rho[b], r,
+                                                                         r2, gradW, vfb);
             }
         });
         total.pressureForce += fp;

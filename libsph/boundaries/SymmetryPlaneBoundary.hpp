@@ -102,7 +102,8 @@ private:
         const std::size_t n = m.of.size();
         std::vector<Real> images(n * D);
         for (std::size_t k = 0; k < n; ++k)
-            for (int d = 0; d < D; ++d) images[k * D + d] = d == a ? 2 * position_ - x[m.of[k] * D + d] : x[m.of[k] * D + d];
+            for (int d = 0; d < D; ++d)
+                images[k * D + d] = d == a ? 2 * position_ - x[m.of[k] * D + d] : x[m.of[k] * D + d];
         if (m.cells.build(grid, images.data(), n) >= 0)
             fail("the mirror images across the symmetry plane leave the domain: enlarge domain in system/controlDict");
         std::vector<std::size_t> sorted(n);

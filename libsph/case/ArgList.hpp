@@ -15,7 +15,7 @@
 namespace sph {
 
 struct OptionSpec {
-    std::string name;      // without the leading '-'
+    std::string name;  // without the leading '-'
     std::string argument;  // "" for a flag
     std::string doc;
 };

@@ -20,8 +20,7 @@ int lineOf(const YAML::Node& node) {
     return mark.is_null() ? 0 : mark.line + 1;
 }
 
-std::string locate(const std::string& file, const YAML::Node& node, const YAML::Node& parent,
-                   const std::string& path) {
+std::string locate(const std::string& file, const YAML::Node& node, const YAML::Node& parent, const std::string& path) {
     int line = lineOf(node);
     if (line == 0) line = lineOf(parent);
     std::string where = file;
@@ -46,9 +45,7 @@ struct Interval {
     Real lo, hi;
     bool loOpen, hiOpen;
     std::string text;
-    bool contains(Real v) const {
-        return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
-    }
+    bool contains(Real v) const { return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi); }
 };
 
 Interval parseInterval(const std::string& text) {
@@ -98,9 +95,7 @@ public:
             Real v = 0;
             try {
                 v = type == "scalar" ? value.as<Real>() : static_cast<Real>(value.as<long>());
-            } catch (const YAML::Exception&) {
-                bad(type == "scalar" ? "a number" : "an integer");
-            }
+            } catch (const YAML::Exception&) { bad(type == "scalar" ? "a number" : "an integer"); }
             if (!std::isfinite(v)) bad("a finite number");
             if (spec["range"]) {
                 const Interval range = parseInterval(spec["range"].as<std::string>());
@@ -122,13 +117,12 @@ public:
                 try {
                     const Real v = value[i].as<Real>();
                     if (!std::isfinite(v)) bad(what + " of finite numbers");
-                } catch (const YAML::Exception&) {
-                    bad(what);
-                }
+                } catch (const YAML::Exception&) { bad(what); }
             }
         } else if (type == "scalarOrList") {  // a number, or a list of numbers
-            const YAML::Node spec1 = YAML::Load(spec["range"] ? "{type: scalar, range: \"" + spec["range"].as<std::string>() + "\"}"
-                                                              : std::string("{type: scalar}"));
+            const YAML::Node spec1 =
+                YAML::Load(spec["range"] ? "{type: scalar, range: \"" + spec["range"].as<std::string>() + "\"}"
+                                         : std::string("{type: scalar}"));
             if (value.IsScalar()) {
                 check(value, spec1, parent, path);
             } else {
@@ -141,8 +135,9 @@ public:
         } else if (type == "scalarOrNone") {  // a number, or the word none (switched off)
             if (!(value.IsScalar() && value.Scalar() == "none")) {
                 if (!value.IsScalar()) bad("a number or none");
-                const YAML::Node spec1 = YAML::Load(spec["range"] ? "{type: scalar, range: \"" + spec["range"].as<std::string>() + "\"}"
-                                                                  : std::string("{type: scalar}"));
+                const YAML::Node spec1 =
+                    YAML::Load(spec["range"] ? "{type: scalar, range: \"" + spec["range"].as<std::string>() + "\"}"
+                                             : std::string("{type: scalar}"));
                 check(value, spec1, parent, path);
             }
         } else if (type == "wordList") {
@@ -218,8 +213,8 @@ public:
                 check(child, k.second, value, joinPath(path, key));
                 value[key] = child;
             } else if (spec["required"] && spec["required"].as<bool>()) {
-                std::string message = locate(file_, value, parent, path.empty() ? "" : path) +
-                                      ": missing required key '" + key + "'";
+                std::string message =
+                    locate(file_, value, parent, path.empty() ? "" : path) + ": missing required key '" + key + "'";
                 if (spec["doc"]) message += " (" + spec["doc"].as<std::string>() + unitSuffix(spec) + ")";
                 fail(message);
             } else if (spec["type"].as<std::string>() == "dict" && !(spec["optional"] && spec["optional"].as<bool>())) {
@@ -227,7 +222,8 @@ public:
                 check(child, k.second, value, joinPath(path, key));
                 value[key] = child;
             } else if (!(spec["optional"] && spec["optional"].as<bool>())) {
-                fail("schema error: key '" + joinPath(path, key) + "' has no default and is neither required nor optional");
+                fail("schema error: key '" + joinPath(path, key) +
+                     "' has no default and is neither required nor optional");
             }
         }
     }
@@ -273,9 +269,7 @@ YAML::Node Dictionary::schema(const std::string& schemaName) {
     YAML::Node node;
     try {
         node = YAML::LoadFile(file.string());
-    } catch (const YAML::Exception& e) {
-        fail(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-    }
+    } catch (const YAML::Exception& e) { fail(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg); }
     cache[schemaName] = node;
     return node;
 }
@@ -329,9 +323,7 @@ std::string Dictionary::where(const std::string& key) const {
     return locate(file(), n, node_, key.empty() ? path_ : keyPath(key));
 }
 
-void Dictionary::error(const std::string& key, const std::string& message) const {
-    fail(where(key) + ": " + message);
-}
+void Dictionary::error(const std::string& key, const std::string& message) const { fail(where(key) + ": " + message); }
 
 Real Dictionary::scalar(const std::string& key) const { return entry(key).as<Real>(); }
 long Dictionary::integer(const std::string& key) const { return entry(key).as<long>(); }
@@ -342,9 +334,7 @@ std::vector<std::string> Dictionary::wordList(const std::string& key) const {
     return entry(key).as<std::vector<std::string>>();
 }
 
-std::vector<Real> Dictionary::scalarList(const std::string& key) const {
-    return entry(key).as<std::vector<Real>>();
-}
+std::vector<Real> Dictionary::scalarList(const std::string& key) const { return entry(key).as<std::vector<Real>>(); }
 
 bool Dictionary::isList(const std::string& key) const { return entry(key).IsSequence(); }
 
@@ -385,9 +375,7 @@ template Vec<1> Dictionary::vector<1>(const std::string&) const;
 template Vec<2> Dictionary::vector<2>(const std::string&) const;
 template Vec<3> Dictionary::vector<3>(const std::string&) const;
 
-Dictionary Dictionary::subDict(const std::string& key) const {
-    return Dictionary(source_, entry(key), keyPath(key));
-}
+Dictionary Dictionary::subDict(const std::string& key) const { return Dictionary(source_, entry(key), keyPath(key)); }
 
 std::vector<Dictionary> Dictionary::list(const std::string& key) const {
     const YAML::Node n = entry(key);

@@ -39,8 +39,7 @@ public:
     static Dictionary read(const std::filesystem::path& file, const std::string& schemaName);
 
     //- Check YAML text, reported as coming from fileName, against a schema
-    static Dictionary parse(const std::string& text, const std::string& schemaName,
-                            const std::string& fileName);
+    static Dictionary parse(const std::string& text, const std::string& schemaName, const std::string& fileName);
 
     //- The schema etc/caseDicts/<schemaName>.yaml
     static YAML::Node schema(const std::string& schemaName);

@@ -27,8 +27,10 @@ struct Writer {
         const YAML::Node spec = resolve(specIn);
         const std::string type = spec["type"].as<std::string>();
         std::string fallback = "optional";
-        if (spec["default"]) fallback = "`" + inlineYaml(spec["default"]) + "`";
-        else if (spec["required"] && spec["required"].as<bool>()) fallback = "**required**";
+        if (spec["default"])
+            fallback = "`" + inlineYaml(spec["default"]) + "`";
+        else if (spec["required"] && spec["required"].as<bool>())
+            fallback = "**required**";
         std::string allowed;
         if (spec["range"]) allowed = "in " + spec["range"].as<std::string>();
         if (spec["choices"]) allowed = "one of " + inlineYaml(spec["choices"]);
@@ -43,8 +45,8 @@ struct Writer {
         std::string doc = spec["doc"] ? spec["doc"].as<std::string>() : "";
         for (auto& c : doc)
             if (c == '\n') c = ' ';
-        out << "| `" << key << "` | " << type << " | " << (spec["unit"] ? spec["unit"].as<std::string>() : "")
-            << " | " << fallback << " | " << allowed << " | " << doc << " |\n";
+        out << "| `" << key << "` | " << type << " | " << (spec["unit"] ? spec["unit"].as<std::string>() : "") << " | "
+            << fallback << " | " << allowed << " | " << doc << " |\n";
         if (type == "dict") keys(key + ".", spec["keys"]);
         if (type == "list") {
             const YAML::Node element = resolve(spec["element"]);
@@ -59,7 +61,7 @@ struct Writer {
             const std::string name = t.first.as<std::string>();
             out << "| `" << prefix << "` *type " << name << "* | | | | | "
                 << (t.second["doc"] ? t.second["doc"].as<std::string>() : "") << " |\n";
-            keys(prefix + "." , t.second["keys"]);
+            keys(prefix + ".", t.second["keys"]);
         }
     }
 

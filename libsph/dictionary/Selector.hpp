@@ -53,7 +53,8 @@ public:
     //  error naming no dictionary)
     static std::unique_ptr<Base> make(const std::string& type, Args... args) {
         const auto found = table().find(type);
-        if (found == table().end()) fail("no type '" + type + "' registered; did you mean '" + closestMatch(type, names()) + "'?");
+        if (found == table().end())
+            fail("no type '" + type + "' registered; did you mean '" + closestMatch(type, names()) + "'?");
         return found->second(std::forward<Args>(args)...);
     }
     static bool has(const std::string& type) { return table().count(type) != 0; }

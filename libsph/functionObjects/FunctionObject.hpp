@@ -66,7 +66,9 @@ public:
             return turns ? Vec<D>(reference + turned * (generated + moved - reference)) : Vec<D>(generated + moved);
         }
     };
-    BodyFrame bodyFrame(const std::string& set) const { return {displacement(set), referencePoint(set), orientation(set)}; }
+    BodyFrame bodyFrame(const std::string& set) const {
+        return {displacement(set), referencePoint(set), orientation(set)};
+    }
     //- A body set's reference point now (walls: the origin)
     virtual Vec<D> referencePoint(const std::string& set) const = 0;
 };

@@ -47,11 +47,12 @@ SurfacePressure<D>::SurfacePressure(const Dictionary& dict, const Case& c, const
     schedule_ = SampleSchedule(dict.has("writeInterval") ? dict.scalar("writeInterval") : 0);
     out_ = openFunctionObjectFile(c, name, startTimeName);
     const char* axes = "xyz";
-    out_ << "# Surface pressure on '" << body_ << "': " << sensors_.size()
-         << " sensors moving with it; sensor k is at its position below moved with the body: plus the displacement, "
-            "then turned by the orientation (2D: angle [rad]; 3D: quaternion w x y z) about the body's reference point\n"
-         << "# p(k) [Pa] extrapolated from the fluid; wet(k) = 1 where the fluid's kernel sum reaches "
-         << wetThreshold_ << " (else 0, and p = 0)\n";
+    out_
+        << "# Surface pressure on '" << body_ << "': " << sensors_.size()
+        << " sensors moving with it; sensor k is at its position below moved with the body: plus the displacement, "
+           "then turned by the orientation (2D: angle [rad]; 3D: quaternion w x y z) about the body's reference point\n"
+        << "# p(k) [Pa] extrapolated from the fluid; wet(k) = 1 where the fluid's kernel sum reaches " << wetThreshold_
+        << " (else 0, and p = 0)\n";
     for (std::size_t k = 0; k < sensors_.size(); ++k) {
         out_ << "# Sensor " << k << " (";
         for (int d = 0; d < D; ++d) out_ << (d ? " " : "") << sensors_[k][d];

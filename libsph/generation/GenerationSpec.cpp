@@ -45,16 +45,20 @@ GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
     if (dict.has("symmetryPlane")) {
         const Dictionary plane = dict.subDict("symmetryPlane");
         const int axis = plane.word("axis")[0] - 'x';
-        if (axis >= D) plane.error("axis", "axis '" + plane.word("axis") + "' does not exist in a " + std::to_string(D) + "D case");
+        if (axis >= D)
+            plane.error("axis",
+                        "axis '" + plane.word("axis") + "' does not exist in a " + std::to_string(D) + "D case");
         if (spec.lattice.staggered && axis == 0)
-            plane.error("axis", "a staggered lattice shifts rows along x, so it cannot be mirrored in a plane normal to x");
+            plane.error("axis",
+                        "a staggered lattice shifts rows along x, so it cannot be mirrored in a plane normal to x");
         spec.symmetry = SymmetryPlane{axis, plane.scalar("position")};
         if (!dict.has("latticeOrigin")) {
             spec.lattice.origin[axis] = spec.symmetry->position;
         } else {
             const Real cells = (spec.symmetry->position - spec.lattice.origin[axis]) / dx;
             if (std::fabs(cells - std::round(cells)) > 1e-9)
-                dict.error("latticeOrigin", "the symmetry plane must lie on a lattice line (a whole number of dx from latticeOrigin)");
+                dict.error("latticeOrigin",
+                           "the symmetry plane must lie on a lattice line (a whole number of dx from latticeOrigin)");
         }
     }
 
@@ -92,11 +96,15 @@ GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
         for (const char* key : {"spacing", "density", "pressure"})
             if (region.has(key)) {
                 if (properties.subDict("equationOfState").word("type") != "idealGas")
-                    region.error(key, std::string("a region's own ") + key +
-                                          " is for gases (equationOfState: {type: idealGas} in constant/fluidProperties); a liquid's regions share the lattice "
-                                          "dx and take the hydrostatic state");
+                    region.error(
+                        key,
+                        std::string("a region's own ") + key +
+                            " is for gases (equationOfState: {type: idealGas} in constant/fluidProperties); a liquid's regions share the lattice "
+                            "dx and take the hydrostatic state");
                 const Real value = region.scalar(key);
-                (std::string(key) == "spacing" ? r.spacing : std::string(key) == "density" ? r.density : r.pressure) = value;
+                (std::string(key) == "spacing"   ? r.spacing
+                 : std::string(key) == "density" ? r.density
+                                                 : r.pressure) = value;
             }
         spec.fluid.push_back(std::move(r));
     }
@@ -106,8 +114,10 @@ GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
         b.name = body.word("name");
         b.where = body.where();
         for (const auto& other : spec.bodies)
-            if (other.name == b.name) body.error("name", "a body named '" + b.name + "' is already defined at " + other.where);
-        if (b.name == "fluid" || b.name == "walls") body.error("name", "'" + b.name + "' is the name of a particle set the generator makes; choose another");
+            if (other.name == b.name)
+                body.error("name", "a body named '" + b.name + "' is already defined at " + other.where);
+        if (b.name == "fluid" || b.name == "walls")
+            body.error("name", "'" + b.name + "' is the name of a particle set the generator makes; choose another");
         b.shape = readShape<D>(body, "shape", dx);
         b.referencePoint = body.has("referencePoint") ? body.vector<D>("referencePoint") : b.shape->centroid();
         b.conforming = body.has("particles") ? body.word("particles") == "conforming" : D == 2;

@@ -51,9 +51,9 @@ template <int D>
 struct GenerationSpec {
     Lattice<D> lattice;
     std::string kernel;
-    Real h = 0;             // smoothing length [m]
-    Real support = 0;       // kernel support radius [m]
-    int layers = 0;         // wall and body layers, ceil(support / dx)
+    Real h = 0;  // smoothing length [m]
+    Real support = 0;  // kernel support radius [m]
+    int layers = 0;  // wall and body layers, ceil(support / dx)
     std::optional<Tank<D>> tank;
     std::vector<FluidRegion<D>> fluid;
     std::vector<BodyShape<D>> bodies;

@@ -71,8 +71,9 @@ void setInitialPressure(const GenerationSpec<D>& spec, const std::vector<int>& r
         // pressure), e = p / ((gamma - 1) rho), each particle of mass rho spacing^D
         for (auto& set : sets) {
             if (set.kind() != SetKind::fluid)
-                fail("the idealGas equation of state runs without walls or bodies so far: remove the tank walls "
-                     "(or make their axes periodic) and the bodies");
+                fail(
+                    "the idealGas equation of state runs without walls or bodies so far: remove the tank walls "
+                    "(or make their axes periodic) and the bodies");
             Field& e = set.addField("internalEnergy", "J/kg", 1);
             for (std::size_t i = 0; i < set.size(); ++i) {
                 const FluidRegion<D>& region = spec.fluid[regionOf[i]];
@@ -114,8 +115,8 @@ void setInitialPressure(const GenerationSpec<D>& spec, const std::vector<int>& r
             const long f = nearest.find(sets[s].vec<D>("position", i));
             Real p = pb;
             if (f >= 0)
-                p = std::max(pb, fluid.field("pressure").values[f] +
-                                     eos.rho0 * g * (height(fluid, f) - height(sets[s], i)));
+                p = std::max(
+                    pb, fluid.field("pressure").values[f] + eos.rho0 * g * (height(fluid, f) - height(sets[s], i)));
             setState(sets[s], i, p);
         }
 }

@@ -126,8 +126,8 @@ SetBuilder<D> buildBody(const GenerationSpec<D>& spec, const BodyShape<D>& body,
     auto add = [&](const Vec<D>& p) {
         if (!keptBySymmetry(spec, p)) return;
         if (spec.tank && !spec.tank->shape->inside(p) && !aboveOpenTop(*spec.tank, p))
-            fail(body.where + ": body '" + body.name + "' reaches into the tank wall (" + spec.tank->where +
-                 ") at " + formatPoint<D>(p));
+            fail(body.where + ": body '" + body.name + "' reaches into the tank wall (" + spec.tank->where + ") at " +
+                 formatPoint<D>(p));
         particles.add(p, Vec<D>::Zero(), body.shape->outwardNormal(p));
     };
     if (body.conforming) {
@@ -141,7 +141,8 @@ SetBuilder<D> buildBody(const GenerationSpec<D>& spec, const BodyShape<D>& body,
         });
     }
     if (particles.position.empty())
-        fail(body.where + ": body '" + body.name + "' holds no particles (is it on the removed side of the symmetry plane?)");
+        fail(body.where + ": body '" + body.name +
+             "' holds no particles (is it on the removed side of the symmetry plane?)");
     return particles;
 }
 
@@ -207,7 +208,8 @@ std::vector<ParticleSet> generateParticles(const GenerationSpec<D>& spec, bool s
     }
     for (const auto& body : spec.bodies) {
         ParticleSet set = buildBody(spec, body, progress).build(body.name, SetKind::body, mass);
-        set.attributes()["referencePoint"] = std::vector<Real>(body.referencePoint.data(), body.referencePoint.data() + D);
+        set.attributes()["referencePoint"] =
+            std::vector<Real>(body.referencePoint.data(), body.referencePoint.data() + D);
         set.attributes()["displacement"] = std::vector<Real>(D, 0.0);  // moved since generation
         sets.push_back(std::move(set));
     }

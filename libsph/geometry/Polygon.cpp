@@ -124,8 +124,7 @@ std::vector<Vec<2>> offsetPolygonPoints(const std::vector<Vec<2>>& vertices, Rea
         const Real gaps = (startPoint ? 1.0 : 0.5) + (endPoint ? 1.0 : 0.5);
         const long count = std::max<long>(0, std::lround((t1 - t0) / spacing - gaps) + 1);
         const Real step = (t1 - t0) / (count - 1 + gaps);
-        for (long k = 0; k < count; ++k)
-            keep(origin[i] + (t0 + step * ((startPoint ? 1.0 : 0.5) + k)) * direction[i]);
+        for (long k = 0; k < count; ++k) keep(origin[i] + (t0 + step * ((startPoint ? 1.0 : 0.5) + k)) * direction[i]);
     }
     return points;
 }

@@ -34,7 +34,8 @@ std::unique_ptr<Shape<2>> makePolygonal(const Dictionary& entry, const std::stri
     if (vertices.size() < 3) entry.error("vertices", "expected at least 3 vertices [x, y]");
     auto polygon = std::make_unique<Polygon>(vertices);
     if (polygon->volume() <= 0) entry.error("vertices", "the polygon has zero area");
-    if (polygon->selfIntersecting()) entry.error("vertices", "the polygon's edges cross: give the vertices in order around it");
+    if (polygon->selfIntersecting())
+        entry.error("vertices", "the polygon's edges cross: give the vertices in order around it");
     return polygon;
 }
 

@@ -32,8 +32,9 @@ public:
         std::fill(tolerance.begin(), tolerance.begin() + n * D, rtol * settings.dx);
         std::fill(tolerance.begin() + n * D, tolerance.begin() + 2 * n * D, rtol * settings.c0);
         std::fill(tolerance.begin() + 2 * n * D, tolerance.end(), rtol * settings.rho0);
-        ode_ = std::make_unique<ArkodeIntegrator>(y.size(), y.data(), tolerance.data(), rtol, run.now(),
-                                                  [this](double, const double* state, double* rate) { rates(state, rate); });
+        ode_ = std::make_unique<ArkodeIntegrator>(
+            y.size(), y.data(), tolerance.data(), rtol, run.now(),
+            [this](double, const double* state, double* rate) { rates(state, rate); });
     }
 
     bool adaptive() const override { return true; }
@@ -71,7 +72,8 @@ private:
         for (std::size_t i = 0; i < n; ++i) run_.keepInDomain(wrapped_.data() + i * D);
         order_ = run_.sortPositions(wrapped_.data(), n);
         const Real* mass = run_.fluidSet().data("mass");
-        x_.resize(n * D), v_.resize(n * D), rho_.resize(n), p_.resize(n), m_.resize(n), a_.resize(n * D), drho_.resize(n);
+        x_.resize(n * D), v_.resize(n * D), rho_.resize(n), p_.resize(n), m_.resize(n), a_.resize(n * D),
+            drho_.resize(n);
         for (std::size_t k = 0; k < n; ++k) {
             const std::size_t i = static_cast<std::size_t>(order_[k]);
             for (int d = 0; d < D; ++d) x_[k * D + d] = wrapped_[i * D + d], v_[k * D + d] = v[i * D + d];

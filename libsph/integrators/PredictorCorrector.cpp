@@ -39,7 +39,8 @@ public:
                 }
                 rho[i] += half * drho[i];
                 // across the plane: the step goes on from the start state's mirror image
-                if (run.keepInDomain(x + i * D, v + i * D)) run.keepInDomain(startX_.data() + i * D, startV_.data() + i * D);
+                if (run.keepInDomain(x + i * D, v + i * D))
+                    run.keepInDomain(startX_.data() + i * D, startV_.data() + i * D);
             }
         }
         run.updatePressure();  // (the cavitation floor on the half step's density)

@@ -33,7 +33,8 @@ void writeTimeFolder(const Case& c, const std::string& timeName, double time, co
     } catch (const Error& e) {
         std::error_code ec;
         fs::remove_all(staging, ec);
-        fail("cannot write time folder " + final.string() + " (the time folders written before it are intact): " + e.what());
+        fail("cannot write time folder " + final.string() +
+             " (the time folders written before it are intact): " + e.what());
     } catch (...) {
         std::error_code ec;
         fs::remove_all(staging, ec);
@@ -54,11 +55,14 @@ int recoverInterruptedWrites(const Case& c) {
             if (name.empty() || name[0] != '.' || at == std::string::npos || at < 2) continue;
             const std::string pid = name.substr(at + kind.size()), timeName = name.substr(1, at - 1);
             if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
-            if (::kill(static_cast<pid_t>(std::stol(pid)), 0) == 0 || errno != ESRCH) continue;  // its writer still runs
+            if (::kill(static_cast<pid_t>(std::stol(pid)), 0) == 0 || errno != ESRCH)
+                continue;  // its writer still runs
             ++found;
             std::error_code ec;
-            if (kind == ".previous." && !fs::exists(c.timePath(timeName))) fs::rename(path, c.timePath(timeName), ec);
-            else fs::remove_all(path, ec);
+            if (kind == ".previous." && !fs::exists(c.timePath(timeName)))
+                fs::rename(path, c.timePath(timeName), ec);
+            else
+                fs::remove_all(path, ec);
             if (ec) fail("cannot tidy " + path.string() + " (left by an interrupted write): " + ec.message());
         }
     }

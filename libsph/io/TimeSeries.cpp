@@ -18,8 +18,7 @@ std::vector<std::string> writeTimeSeries(const Case& c) {
 
     // a series whose set no time folder holds any more (a body removed from the case) goes
     for (const auto& entry : fs::directory_iterator(c.root()))
-        if (entry.path().extension() == ".pvd" && !series.count(entry.path().stem().string()))
-            fs::remove(entry.path());
+        if (entry.path().extension() == ".pvd" && !series.count(entry.path().stem().string())) fs::remove(entry.path());
 
     std::vector<std::string> names;
     for (const auto& [set, files] : series) {

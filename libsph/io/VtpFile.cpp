@@ -155,7 +155,9 @@ ParticleSet readVtp(const fs::path& file, double* time) {
     ErrorCatcher errors(reader);
     reader->SetFileName(file.c_str());
     reader->Update();
-    if (!errors.message.empty() || reader->GetErrorCode() != 0) fail("cannot read " + file.string() + ": " + (errors.message.empty() ? "not a VTK PolyData file" : errors.message));
+    if (!errors.message.empty() || reader->GetErrorCode() != 0)
+        fail("cannot read " + file.string() + ": " +
+             (errors.message.empty() ? "not a VTK PolyData file" : errors.message));
     vtkPolyData* poly = reader->GetOutput();
     vtkFieldData* fd = poly->GetFieldData();
     auto* dimArray = vtkIntArray::SafeDownCast(fd->GetAbstractArray("dimension"));

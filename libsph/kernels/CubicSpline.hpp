@@ -35,10 +35,14 @@ struct CubicSpline {
         return -0.75 * a * a + 3 * b * b;
     }
     template <int D>
-    static Real W(Real r, Real h) { return sigma<D>(h) * f<D>(r / h); }
+    static Real W(Real r, Real h) {
+        return sigma<D>(h) * f<D>(r / h);
+    }
     //- dW/dr
     template <int D>
-    static Real dWdr(Real r, Real h) { return sigma<D>(h) * df<D>(r / h) / h; }
+    static Real dWdr(Real r, Real h) {
+        return sigma<D>(h) * df<D>(r / h) / h;
+    }
 };
 
 }  // namespace sph

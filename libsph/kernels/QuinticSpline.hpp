@@ -31,9 +31,13 @@ struct QuinticSpline {
         return -5 * (pow4(3 - q) - 6 * pow4(2 - q) + 15 * pow4(1 - q));
     }
     template <int D>
-    static Real W(Real r, Real h) { return sigma<D>(h) * f<D>(r / h); }
+    static Real W(Real r, Real h) {
+        return sigma<D>(h) * f<D>(r / h);
+    }
     template <int D>
-    static Real dWdr(Real r, Real h) { return sigma<D>(h) * df<D>(r / h) / h; }
+    static Real dWdr(Real r, Real h) {
+        return sigma<D>(h) * df<D>(r / h) / h;
+    }
 
 private:
     static Real pow4(Real x) { return x > 0 ? x * x * x * x : 0; }

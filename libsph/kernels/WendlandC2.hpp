@@ -36,9 +36,13 @@ struct WendlandC2 {
         return -5 * q * s * s * s;
     }
     template <int D>
-    static Real W(Real r, Real h) { return sigma<D>(h) * f<D>(r / h); }
+    static Real W(Real r, Real h) {
+        return sigma<D>(h) * f<D>(r / h);
+    }
     template <int D>
-    static Real dWdr(Real r, Real h) { return sigma<D>(h) * df<D>(r / h) / h; }
+    static Real dWdr(Real r, Real h) {
+        return sigma<D>(h) * df<D>(r / h) / h;
+    }
 };
 
 }  // namespace sph

@@ -20,8 +20,8 @@ namespace sph {
 template <int D>
 struct CellGrid {
     Vec<D> origin;
-    Vec<D> size = Vec<D>::Ones();   // cell size along each axis
-    Vec<D> length = Vec<D>::Zero(); // domain length (the period along periodic axes)
+    Vec<D> size = Vec<D>::Ones();  // cell size along each axis
+    Vec<D> length = Vec<D>::Zero();  // domain length (the period along periodic axes)
     std::array<long, D> n{};
     std::array<bool, D> periodic{};
     bool anyPeriodic = false;
@@ -121,8 +121,10 @@ inline void forNeighbourRanges(const CellGrid<D>& grid, const std::vector<Label>
     // the cells along axis d around k[d]: wrapped where periodic, clipped otherwise
     auto forEachAlong = [&](int d, auto&& g) {
         for (long c = k[d] - r; c <= k[d] + r; ++c) {
-            if (grid.periodic[d]) g((c + grid.n[d]) % grid.n[d]);
-            else if (c >= 0 && c < grid.n[d]) g(c);
+            if (grid.periodic[d])
+                g((c + grid.n[d]) % grid.n[d]);
+            else if (c >= 0 && c < grid.n[d])
+                g(c);
         }
     };
     if constexpr (D == 1) {

@@ -69,7 +69,9 @@ void ArkodeIntegrator::advanceTo(double t1) {
     m.check(ERKStepSetStopTime(m.memory, t1), "ERKStepSetStopTime");
     realtype t = 0;
     const int flag = ERKStepEvolve(m.memory, t1, m.y, &t, ARK_NORMAL);
-    if (flag < 0) fail("ARKODE could not advance a free body's motion to t = " + std::to_string(t1) + " (flag " + std::to_string(flag) + ")");
+    if (flag < 0)
+        fail("ARKODE could not advance a free body's motion to t = " + std::to_string(t1) + " (flag " +
+             std::to_string(flag) + ")");
 }
 
 void ArkodeIntegrator::restart(double t0, const double* y0) {
@@ -78,7 +80,9 @@ void ArkodeIntegrator::restart(double t0, const double* y0) {
     m.check(ERKStepReInit(m.memory, &Impl::rhs, t0, m.y), "ERKStepReInit");
 }
 
-void ArkodeIntegrator::setFixedStep(double h) { impl_->check(ERKStepSetFixedStep(impl_->memory, h), "ERKStepSetFixedStep"); }
+void ArkodeIntegrator::setFixedStep(double h) {
+    impl_->check(ERKStepSetFixedStep(impl_->memory, h), "ERKStepSetFixedStep");
+}
 
 const double* ArkodeIntegrator::state() const { return N_VGetArrayPointer(impl_->y); }
 

@@ -22,8 +22,8 @@ public:
     //- rates(t, y, dydt): y and dydt hold x (n D), v (n D), rho (n)
     using Rates = std::function<void(double t, const double* y, double* dydt)>;
 
-    ArkodeIntegrator(std::size_t stateSize, const double* y0, const double* absoluteTolerances, double relativeTolerance,
-                     double t0, Rates rates);
+    ArkodeIntegrator(std::size_t stateSize, const double* y0, const double* absoluteTolerances,
+                     double relativeTolerance, double t0, Rates rates);
     ~ArkodeIntegrator();
     ArkodeIntegrator(const ArkodeIntegrator&) = delete;
     ArkodeIntegrator& operator=(const ArkodeIntegrator&) = delete;

@@ -8,9 +8,12 @@ namespace sph {
 
 std::string kindName(SetKind kind) {
     switch (kind) {
-        case SetKind::fluid: return "fluid";
-        case SetKind::wall: return "wall";
-        case SetKind::body: return "body";
+        case SetKind::fluid:
+            return "fluid";
+        case SetKind::wall:
+            return "wall";
+        case SetKind::body:
+            return "body";
     }
     return "";
 }
@@ -83,7 +86,8 @@ void ParticleSet::reorder(const std::vector<Label>& order) {
 
 void ParticleSet::keepOnly(const std::vector<char>& keep) {
     if (keep.size() != size_) fail("particle set '" + name_ + "': keepOnly needs one flag per particle");
-    const std::size_t kept = static_cast<std::size_t>(std::count_if(keep.begin(), keep.end(), [](char k) { return k != 0; }));
+    const std::size_t kept =
+        static_cast<std::size_t>(std::count_if(keep.begin(), keep.end(), [](char k) { return k != 0; }));
     for (auto& f : fields_) {
         const int c = f.components;
         std::size_t k = 0;

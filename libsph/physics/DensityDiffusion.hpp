@@ -29,8 +29,8 @@ enum class DensityDiffusionType { none, molteniColagrossi, fourtakas, antuono };
 
 template <DensityDiffusionType type>
 struct DensityDiffusion {
-    Real coefficient = 0;       // delta h c0
-    Real g = 0;                 // |gravity|
+    Real coefficient = 0;  // delta h c0
+    Real g = 0;  // |gravity|
     Real rho0 = 1000, B = 1, inverseGamma = 1.0 / 7.0, backgroundPressure = 0;
     bool linearEquationOfState = false;  // then B is c0^2
 

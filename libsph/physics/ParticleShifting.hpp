@@ -29,11 +29,11 @@
 namespace sph {
 
 struct ParticleShifting {
-    Real coefficient = 4;          // A
-    Real R = 0.2;                  // tensile term
-    Real maxShift = 0.1;           // in dx, per step
+    Real coefficient = 4;  // A
+    Real R = 0.2;  // tensile term
+    Real maxShift = 0.1;  // in dx, per step
     Real surfaceDivergence = 1.5;  // div r below this: a particle at the free surface
-    Real inverseWdx = 1;           // 1 / W(dx)
+    Real inverseWdx = 1;  // 1 / W(dx)
 
     //- The running sums of a particle: the concentration gradient with and without the
     //  tensile term, and the divergence of the position

@@ -14,8 +14,12 @@ namespace sph {
 EntryKinematics::EntryKinematics(std::string type, std::vector<Real> time, std::vector<Real> speed,
                                  std::vector<Real> acceleration, std::vector<Real> depth, bool constant,
                                  const std::string& source)
-    : type_(std::move(type)), time_(std::move(time)), speed_(std::move(speed)), acceleration_(std::move(acceleration)),
-      depth_(std::move(depth)), constant_(constant) {
+    : type_(std::move(type)),
+      time_(std::move(time)),
+      speed_(std::move(speed)),
+      acceleration_(std::move(acceleration)),
+      depth_(std::move(depth)),
+      constant_(constant) {
     if (time_.size() < 2) fail(source + ": fewer than two samples of the body's motion");
     std::size_t k = 0;
     while (k < depth_.size() && depth_[k] < 0) ++k;
@@ -27,7 +31,8 @@ EntryKinematics::EntryKinematics(std::string type, std::vector<Real> time, std::
                            : time_[k - 1] + (time_[k] - time_[k - 1]) * (-depth_[k - 1]) / (depth_[k] - depth_[k - 1]);
     if (!(this->speed(firstContact_) > 0))
         fail(source + ": the body is not moving down at first contact (t = " + formatNumber(firstContact_) +
-             " s, downward speed " + formatNumber(this->speed(firstContact_)) + " m/s): check its motion in constant/bodies and its place in system/sphGenerateDict");
+             " s, downward speed " + formatNumber(this->speed(firstContact_)) +
+             " m/s): check its motion in constant/bodies and its place in system/sphGenerateDict");
 }
 
 Real EntryKinematics::linear(const std::vector<Real>& time, const std::vector<Real>& f, Real t) {
@@ -62,7 +67,8 @@ EntryKinematics EntryKinematics::read(const Case& c, const std::string& body, Re
                 speed.push_back(-row[vy]);
                 depth.push_back(-gap - (row[cy] - c0.y()));
             }
-            if (t.size() < 2 || !(t.back() > t.front())) fail(record.source + ": fewer than two samples of the body's motion");
+            if (t.size() < 2 || !(t.back() > t.front()))
+                fail(record.source + ": fewer than two samples of the body's motion");
             // dV/dt: not the record's acceleration, which carries the fluid force's step-to-step
             // noise (that of the pressure field), but the speed's slope over +-1/40 of the record
             const Real span = (t.back() - t.front()) / 40;
@@ -74,15 +80,19 @@ EntryKinematics EntryKinematics::read(const Case& c, const std::string& body, Re
             return EntryKinematics(type, t, speed, acceleration, depth, false, record.source);
         }
         if (type != "constantVelocity" && type != "velocityTable" && type != "sinusoidal")
-            motion.error("type", "sphSlamLoads reports on bodies that enter the water (constantVelocity, "
-                                 "velocityTable, sinusoidal, free), not '" + type + "'");
+            motion.error("type",
+                         "sphSlamLoads reports on bodies that enter the water (constantVelocity, "
+                         "velocityTable, sinusoidal, free), not '" +
+                             type + "'");
         if (motion.has("rotation")) motion.error("rotation", "sphSlamLoads reports on bodies in translation");
         const auto m = makeBodyMotion<2>(motion);
         if (type == "constantVelocity") {
             const Vec<2> v = m->velocity(0);
             if (v.x() != 0)
-                motion.error("velocity", "sphSlamLoads reports on vertical entries (velocity [0, -V], V > 0); "
-                                         "the velocity is [" + std::to_string(v.x()) + ", " + std::to_string(v.y()) + "]");
+                motion.error("velocity",
+                             "sphSlamLoads reports on vertical entries (velocity [0, -V], V > 0); "
+                             "the velocity is [" +
+                                 std::to_string(v.x()) + ", " + std::to_string(v.y()) + "]");
             const Real V = -v.y(), end = std::max<Real>(endTime, 1);
             return EntryKinematics(type, {0, end}, {V, V}, {0, 0}, {-gap, V * end - gap}, true, file);
         }

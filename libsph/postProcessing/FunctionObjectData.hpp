@@ -15,7 +15,7 @@
 namespace sph {
 
 struct FunctionObjectData {
-    std::vector<std::string> header;   // comment lines, without the leading '#'
+    std::vector<std::string> header;  // comment lines, without the leading '#'
     std::vector<std::string> columns;  // column names, the first being Time
     std::vector<std::vector<Real>> rows;
 

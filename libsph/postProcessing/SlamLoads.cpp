@@ -102,9 +102,11 @@ PressureFigures pressureProfiles(const FunctionObjectData& data, const Dictionar
             fail(data.source + ": the body turns; sphSlamLoads reports on bodies in translation");
     std::ofstream profiles = openOutput(folder / "profiles.csv"), spray = openOutput(folder / "sprayRoot.csv"),
                   history = openOutput(folder / "sensors.csv");
-    profiles << "# Cp = p / (0.5 rho V^2) along the body against s = x / zeta (zeta the depth, V tau at constant V) at the profile times\ntime,tau,s,Cp,wet\n";
-    spray << "# the wetted sensor of highest pressure per sample: position, height above the calm surface over the depth zeta (V tau)\n"
-          << "time,tau,x,y,zOverVtau,Cp\n";
+    profiles
+        << "# Cp = p / (0.5 rho V^2) along the body against s = x / zeta (zeta the depth, V tau at constant V) at the profile times\ntime,tau,s,Cp,wet\n";
+    spray
+        << "# the wetted sensor of highest pressure per sample: position, height above the calm surface over the depth zeta (V tau)\n"
+        << "time,tau,x,y,zOverVtau,Cp\n";
     std::vector<Real> profileTimes;
     if (dict.has("profileTimes")) {
         profileTimes = dict.scalarList("profileTimes");
@@ -115,20 +117,26 @@ PressureFigures pressureProfiles(const FunctionObjectData& data, const Dictionar
     for (std::size_t p = 0; p < profileTimes.size(); ++p) {
         Real best = HUGE_VAL;
         for (std::size_t r = 0; r < data.rows.size(); ++r)
-            if (std::fabs(data.rows[r][0] - profileTimes[p]) < best) best = std::fabs(data.rows[r][0] - profileTimes[p]), profileRow[p] = r;
+            if (std::fabs(data.rows[r][0] - profileTimes[p]) < best)
+                best = std::fabs(data.rows[r][0] - profileTimes[p]), profileRow[p] = r;
     }
     // sensors shown in sensors.csv: six spread over those ever wetted
     std::vector<std::size_t> everWet;
     for (std::size_t k = 0; k < sensors.size(); ++k)
         for (const auto& row : data.rows)
-            if (row[P + 1 + 2 * k] > 0) { everWet.push_back(k); break; }
+            if (row[P + 1 + 2 * k] > 0) {
+                everWet.push_back(k);
+                break;
+            }
     std::vector<std::size_t> shown;
     for (int k = 0; k < 6 && !everWet.empty(); ++k) {
-        const std::size_t pick = everWet[std::min(everWet.size() - 1, std::size_t(k * (everWet.size() - 1) / 5.0 + 0.5))];
+        const std::size_t pick =
+            everWet[std::min(everWet.size() - 1, std::size_t(k * (everWet.size() - 1) / 5.0 + 0.5))];
         if (shown.empty() || shown.back() != pick) shown.push_back(pick);
     }
     history << "# Cp of selected sensors; sensor k at (x, y) of sphGenerateDict moves with the body\ntime,tau";
-    for (const std::size_t k : shown) history << ",Cp(" << k << ") at (" << sensors[k].x() << " " << sensors[k].y() << ")";
+    for (const std::size_t k : shown)
+        history << ",Cp(" << k << ") at (" << sensors[k].x() << " " << sensors[k].y() << ")";
     history << "\n";
     std::vector<Real> sprayWindow;
     for (std::size_t r = 0; r < data.rows.size(); ++r) {
@@ -148,7 +156,8 @@ PressureFigures pressureProfiles(const FunctionObjectData& data, const Dictionar
             const Vec<2> x = sensors[k] + moved;
             const Real s = std::fabs(x.x() - axis) / depth;
             if (wet && (best < 0 || p > row[P + 2 * best])) best = static_cast<long>(k);
-            if (wet && (std::isnan(f.sensorCpMax) || p / q > f.sensorCpMax)) f.sensorCpMax = p / q, f.sensorCpMaxTime = t;
+            if (wet && (std::isnan(f.sensorCpMax) || p / q > f.sensorCpMax))
+                f.sensorCpMax = p / q, f.sensorCpMaxTime = t;
             if (inWindow(t)) {
                 const std::size_t b = static_cast<std::size_t>(s / bin);
                 if (b >= mean.sum.size()) mean.sum.resize(b + 1, 0), mean.count.resize(b + 1, 0);
@@ -156,12 +165,14 @@ PressureFigures pressureProfiles(const FunctionObjectData& data, const Dictionar
                 ++mean.count[b];
             }
             for (std::size_t pt = 0; pt < profileTimes.size(); ++pt)
-                if (profileRow[pt] == static_cast<long>(r)) profiles << t << "," << tau << "," << s << "," << p / q << "," << wet << "\n";
+                if (profileRow[pt] == static_cast<long>(r))
+                    profiles << t << "," << tau << "," << s << "," << p / q << "," << wet << "\n";
         }
         if (best >= 0) {
             const Vec<2> x = sensors[best] + moved;
             const Real zeta = (x.y() - surface) / depth;
-            spray << t << "," << tau << "," << x.x() << "," << x.y() << "," << zeta << "," << row[P + 2 * best] / q << "\n";
+            spray << t << "," << tau << "," << x.x() << "," << x.y() << "," << zeta << "," << row[P + 2 * best] / q
+                  << "\n";
             if (inWindow(t)) sprayWindow.push_back(zeta);
         }
     }
@@ -191,13 +202,20 @@ ForceHistory forceHistory(std::vector<Real> time, std::vector<Real> force, Real 
                           std::ostream& out) {
     ForceHistory h;
     h.peak = std::max_element(force.begin(), force.end()) - force.begin();
-    for (std::size_t k = 1; k < time.size(); ++k) h.impulse += 0.5 * (force[k] + force[k - 1]) * (time[k] - time[k - 1]);
+    for (std::size_t k = 1; k < time.size(); ++k)
+        h.impulse += 0.5 * (force[k] + force[k - 1]) * (time[k] - time[k - 1]);
     // rise time: from 10% to 90% of the peak on the rising side
     Real t10 = time.front(), t90 = time[h.peak];
     for (std::size_t k = h.peak + 1; k-- > 0;)
-        if (force[k] <= 0.9 * force[h.peak]) { t90 = time[k]; break; }
+        if (force[k] <= 0.9 * force[h.peak]) {
+            t90 = time[k];
+            break;
+        }
     for (std::size_t k = h.peak + 1; k-- > 0;)
-        if (force[k] <= 0.1 * force[h.peak]) { t10 = time[k]; break; }
+        if (force[k] <= 0.1 * force[h.peak]) {
+            t10 = time[k];
+            break;
+        }
     h.riseTime = t90 - t10;
     const bool constant = entry.constantSpeed();
     out << reference.forceHeader(constant) << "\n";
@@ -233,15 +251,18 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
     }
     if (!body)
         dict.error("body", "no body '" + bodyName + "' in system/sphGenerateDict" +
-                               (names.empty() ? std::string(" (it has none)") : "; did you mean '" + closestMatch(bodyName, names) + "'?"));
+                               (names.empty() ? std::string(" (it has none)")
+                                              : "; did you mean '" + closestMatch(bodyName, names) + "'?"));
 
     const Real rho = spec.eos.rho0;
 
     // calm free surface and first contact
     Real surface = -HUGE_VAL;
-    for (const auto& region : spec.fluid) surface = std::max(surface, region.freeSurface.value_or(region.shape->bounds().max.y()));
+    for (const auto& region : spec.fluid)
+        surface = std::max(surface, region.freeSurface.value_or(region.shape->bounds().max.y()));
     const Real lowest = body->shape->bounds().min.y();
-    const bool half = spec.symmetry && spec.symmetry->axis == 0 && body->shape->bounds().min.x() < spec.symmetry->position &&
+    const bool half = spec.symmetry && spec.symmetry->axis == 0 &&
+                      body->shape->bounds().min.x() < spec.symmetry->position &&
                       body->shape->bounds().max.x() > spec.symmetry->position;
     const Real factor = half ? 2 : 1;
 
@@ -274,7 +295,8 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
             time.push_back(row[0]);
             force.push_back(factor * (row[fp] + row[fv]));
         }
-    if (time.size() < 2) fail(forces.source + ": fewer than two samples after first contact (t0 = " + std::to_string(t0) + " s)");
+    if (time.size() < 2)
+        fail(forces.source + ": fewer than two samples after first contact (t0 = " + std::to_string(t0) + " s)");
     const Real tauEnd = time.back() - t0;
     Real windowStart = t0 + 0.25 * tauEnd, windowEnd = time.back();
     if (dict.has("window")) {
@@ -282,8 +304,8 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
         if (w.size() != 2 || !(w[1] > w[0])) dict.error("window", "expected [start, end] with end > start");
         windowStart = w[0], windowEnd = w[1];
         if (windowEnd <= t0 || windowStart > time.back())
-            dict.error("window", "the window lies outside the recorded time after first contact (" + std::to_string(t0) + " to " +
-                                     std::to_string(time.back()) + " s)");
+            dict.error("window", "the window lies outside the recorded time after first contact (" +
+                                     std::to_string(t0) + " to " + std::to_string(time.back()) + " s)");
     }
     const SlamWindow window{t0, windowStart, windowEnd, inRanges};
     auto inWindow = [&](Real t) { return window.inWindow(t); };
@@ -301,15 +323,15 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
     const std::size_t peak = history.peak;
     const Real impulse = history.impulse;
     const std::vector<Real>&coefficient = history.coefficient, &windowed = history.windowed,
-                      &empiricalWindowed = history.empiricalWindowed, &wagnerForce = history.wagner,
-                      &vonKarmanForce = history.vonKarman;
+          &empiricalWindowed = history.empiricalWindowed, &wagnerForce = history.wagner,
+          &vonKarmanForce = history.vonKarman;
     const Stats cf = stats(windowed);
 
     // surface pressure
     PressureFigures pressure;
     if (dict.has("surfacePressure"))
-        pressure = pressureProfiles(recorded("surfacePressure"), dict, window, entry, *reference, rho, body->referencePoint,
-                                    surface, folder);
+        pressure = pressureProfiles(recorded("surfacePressure"), dict, window, entry, *reference, rho,
+                                    body->referencePoint, surface, folder);
     const Real cpMax = pressure.cpMax, sPeak = pressure.sPeak, zPeak = pressure.zPeak;
     const Stats& sprayStats = pressure.spray;
     const std::size_t sensorCount = pressure.sensorCount;
@@ -320,7 +342,9 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
     };
     if (!constant) {
         // at a varying speed: the momentum theories' peak force and impulse with the body's V(t)
-        auto peakOf = [](const std::vector<Real>& f) { return f.empty() ? NAN : *std::max_element(f.begin(), f.end()); };
+        auto peakOf = [](const std::vector<Real>& f) {
+            return f.empty() ? NAN : *std::max_element(f.begin(), f.end());
+        };
         auto impulseOf = [&](const std::vector<Real>& f) {
             Real J = 0;
             for (std::size_t k = 1; k < f.size(); ++k) J += 0.5 * (f[k] + f[k - 1]) * (time[k] - time[k - 1]);
@@ -349,23 +373,26 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
     }
     std::ostringstream text;
     char line[512];
-    std::snprintf(line, sizeof line, "sphSlamLoads: body '%s' (%s%s), %s, V = %g m/s%s, rho = %g kg/m^3, first contact t0 = %g s%s\n",
-                  bodyName.c_str(), type.c_str(), reference->describe().c_str(),
-                  entry.motionType().c_str(), V, constant ? "" : " at first contact", rho, t0,
+    std::snprintf(line, sizeof line,
+                  "sphSlamLoads: body '%s' (%s%s), %s, V = %g m/s%s, rho = %g kg/m^3, first contact t0 = %g s%s\n",
+                  bodyName.c_str(), type.c_str(), reference->describe().c_str(), entry.motionType().c_str(), V,
+                  constant ? "" : " at first contact", rho, t0,
                   half ? "; half domain: forces doubled for the whole body" : "");
     text << line;
     if (!constant) {
-        std::snprintf(line, sizeof line,
-                      "Speed V(t) and depth zeta(t) from the body's motion: V = %.4g m/s at the peak force, %.4g m/s at "
-                      "t = %g s; coefficients use the instantaneous V and zeta in place of V tau\n",
-                      entry.speed(time[peak]), entry.speed(time.back()), time.back());
+        std::snprintf(
+            line, sizeof line,
+            "Speed V(t) and depth zeta(t) from the body's motion: V = %.4g m/s at the peak force, %.4g m/s at "
+            "t = %g s; coefficients use the instantaneous V and zeta in place of V tau\n",
+            entry.speed(time[peak]), entry.speed(time.back()), time.back());
         text << line;
     }
     std::snprintf(line, sizeof line, "Samples: %zu force samples from %g to %g s; window %g to %g s (tau %g to %g s)\n",
                   time.size(), time.front(), time.back(), windowStart, windowEnd, windowStart - t0, windowEnd - t0);
     text << line;
-    std::snprintf(line, sizeof line, "Peak force %.6g N/m at t = %.6g s; impulse %.6g N s/m; rise time (10%%-90%%) %.3g s\n",
-                  force[peak], time[peak], impulse, history.riseTime);
+    std::snprintf(line, sizeof line,
+                  "Peak force %.6g N/m at t = %.6g s; impulse %.6g N s/m; rise time (10%%-90%%) %.3g s\n", force[peak],
+                  time[peak], impulse, history.riseTime);
     text << line;
     if (!coefficient.empty()) {
         std::snprintf(line, sizeof line, "%s over the window: mean %.4g, standard deviation %.3g (%zu samples)\n",
@@ -397,7 +424,8 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
         const fs::path script = etcDir() / "postProcessing" / "plotSlamLoads.py";
         const std::string command = "/usr/bin/python3 '" + script.string() + "' '" + folder.string() + "'";
         if (std::system(command.c_str()) != 0)
-            fail("the plots were not drawn (" + command + " failed; it needs Debian's python3-matplotlib): "
+            fail("the plots were not drawn (" + command +
+                 " failed; it needs Debian's python3-matplotlib): "
                  "the CSV files and summary are written; set plots false in system/slamLoadsDict to skip the plots");
     }
     return folder;

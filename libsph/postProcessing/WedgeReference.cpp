@@ -22,8 +22,10 @@ public:
         return ", deadrise " + std::to_string(beta_ * 180 / M_PI).substr(0, 6) + " deg";
     }
     std::string forceHeader(bool constant) const override {
-        return std::string("# force on the whole wedge against its motion [N/m]; C_F = F / (rho V^2 zeta) (V tau at constant V)\n") +
-               "time,tau,F,C_F,F_wagner,F_vonKarman" + (constant && slamming::zhaoFaltinsen(beta_) ? ",F_zhaoFaltinsen" : "");
+        return std::string(
+                   "# force on the whole wedge against its motion [N/m]; C_F = F / (rho V^2 zeta) (V tau at constant V)\n") +
+               "time,tau,F,C_F,F_wagner,F_vonKarman" +
+               (constant && slamming::zhaoFaltinsen(beta_) ? ",F_zhaoFaltinsen" : "");
     }
     ForceSample sample(Real F, Real rho, Real V, Real dVdt, Real depth, bool constant) const override {
         ForceSample s;
@@ -41,16 +43,22 @@ public:
     }
     Real surfaceHeight(Real s) const override { return s * std::tan(beta_) - 1; }
     std::vector<Comparison> compare(const Figures& f) const override {
-        std::vector<Comparison> c{{"C_F (window mean)", f.coefficientMean, "Wagner 1932", slamming::wagnerWedgeCF(beta_)},
-                                  {"C_F (window mean)", f.coefficientMean, "von Karman 1929", slamming::vonKarmanWedgeCF(beta_)}};
-        if (!std::isnan(f.cpMax)) c.push_back({"Cp_max (window-mean profile)", f.cpMax, "Wagner 1932", slamming::wagnerWedgeCpMax(beta_)});
-        if (!std::isnan(f.zPeak)) c.push_back({"z_max/(V tau) (window-mean profile)", f.zPeak, "Wagner 1932", slamming::wagnerWedgeZMax()});
+        std::vector<Comparison> c{
+            {"C_F (window mean)", f.coefficientMean, "Wagner 1932", slamming::wagnerWedgeCF(beta_)},
+            {"C_F (window mean)", f.coefficientMean, "von Karman 1929", slamming::vonKarmanWedgeCF(beta_)}};
+        if (!std::isnan(f.cpMax))
+            c.push_back({"Cp_max (window-mean profile)", f.cpMax, "Wagner 1932", slamming::wagnerWedgeCpMax(beta_)});
+        if (!std::isnan(f.zPeak))
+            c.push_back({"z_max/(V tau) (window-mean profile)", f.zPeak, "Wagner 1932", slamming::wagnerWedgeZMax()});
         if (const auto zf = slamming::zhaoFaltinsen(beta_)) {
             c.push_back({"C_F (window mean)", f.coefficientMean, "Zhao & Faltinsen 1993", zf->CF});
-            if (!std::isnan(f.cpMax)) c.push_back({"Cp_max (window-mean profile)", f.cpMax, "Zhao & Faltinsen 1993", zf->CpMax});
-            if (!std::isnan(f.zPeak)) c.push_back({"z_max/(V tau) (window-mean profile)", f.zPeak, "Zhao & Faltinsen 1993", zf->zMax});
+            if (!std::isnan(f.cpMax))
+                c.push_back({"Cp_max (window-mean profile)", f.cpMax, "Zhao & Faltinsen 1993", zf->CpMax});
+            if (!std::isnan(f.zPeak))
+                c.push_back({"z_max/(V tau) (window-mean profile)", f.zPeak, "Zhao & Faltinsen 1993", zf->zMax});
             if (f.sprayCount)
-                c.push_back({"z_max/(V tau) (spray root per sample; window mean)", f.sprayMean, "Zhao & Faltinsen 1993", zf->zMax});
+                c.push_back({"z_max/(V tau) (spray root per sample; window mean)", f.sprayMean, "Zhao & Faltinsen 1993",
+                             zf->zMax});
         }
         return c;
     }

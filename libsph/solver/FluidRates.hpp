@@ -35,7 +35,7 @@ struct SolidNeighbours {
     const std::vector<Label>* start;
     const Real *x, *v, *rho, *p, *m;  // v: how the particles move (the continuity equation)
     const Real* viscousVelocity;  // what the viscous terms see (the no-slip extrapolation)
-    bool viscous;                 // no-slip: viscous terms with this solid on
+    bool viscous;  // no-slip: viscous terms with this solid on
     const Real* normal = nullptr;  // into the fluid (WallImpact); nullptr: the fluid's mirror image
 };
 
@@ -47,12 +47,12 @@ struct RatesInput {
     FluidArrays<D> fluid;
     std::vector<SolidNeighbours<D>> solids;
     Vec<D> gravity;
-    Vec<D> up;        // unit vector against gravity (height = up . x)
+    Vec<D> up;  // unit vector against gravity (height = up . x)
     Real h;
     bool viscosity;  // artificial viscosity on
     ArtificialViscosity artificial;
     LaminarViscosity laminar;  // used by the laminar instantiation of the acceleration pass
-    ViscousStress stress;      // and the stress instantiation, with the shear rate below
+    ViscousStress stress;  // and the stress instantiation, with the shear rate below
     const Real* shearRate = nullptr;  // eps of every fluid particle (D x D, column-major), stress only
     const Real* densityGradient = nullptr;  // renormalised grad rho (antuono diffusion), D per particle
     WallImpact impact = {};  // the solids' pressure on a particle closing on them
@@ -111,7 +111,7 @@ struct NeighbourList {
 //  pass's running sums stay in registers (NeighbourRanges)
 template <int D, class Kernel, class FluidPair, class SolidPair>
 [[gnu::always_inline]] inline void forEachNeighbour(const RatesInput<D>& in, std::size_t i, FluidPair&& fluidPair,
-                                                   SolidPair&& solidPair) {
+                                                    SolidPair&& solidPair) {
     const FluidArrays<D>& f = in.fluid;
     const KernelAt<Kernel, D> kernel(in.h);
     const Real support2 = kernel.support2;
@@ -295,8 +295,8 @@ inline Real fluidPairFactor(const RatesInput<D>& in, std::size_t i, std::size_t 
             Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
             in.grid->minimumImage(rIJ);
             const Real cIJ = f.c ? 0.5 * (f.c[i] + f.c[j]) : in.artificial.c;
-            s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval(), rIJ, rIJ.squaredNorm(),
-                                               f.rho[i], f.rho[j], cIJ);
+            s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval(), rIJ,
+                                              rIJ.squaredNorm(), f.rho[i], f.rho[j], cIJ);
         }
     }
     return s;
@@ -325,7 +325,8 @@ void computeShearRate(const RatesInput<D>& in, const NeighbourList<D>& list, Rea
             const std::size_t j = static_cast<std::size_t>(code / 8);
             const Eigen::Map<const Vec<D>> gradW(list.solidGradW.data() + (i * C + k) * D);
             ViscousStress::addShearRate<D>(eps, w.m[j] / w.rho[j],
-                                           (Eigen::Map<const Vec<D>>(w.viscousVelocity + j * D) - vi).eval(), gradW.eval());
+                                           (Eigen::Map<const Vec<D>>(w.viscousVelocity + j * D) - vi).eval(),
+                                           gradW.eval());
         }
         Eigen::Map<Mat<D>>(shearRate + i * D * D) = eps;
     }
@@ -348,7 +349,8 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
         const Eigen::Map<const Vec<D>> xi(f.x + i * D), vi(f.v + i * D);
         const Real rhoI = f.rho[i], pI = f.p[i];
         Mat<D> epsOverRhoI = Mat<D>::Zero();  // this particle's shear rate over its density (stress)
-        if constexpr (VT == ViscosityType::stress) epsOverRhoI = Eigen::Map<const Mat<D>>(in.shearRate + i * D * D) / rhoI;
+        if constexpr (VT == ViscosityType::stress)
+            epsOverRhoI = Eigen::Map<const Mat<D>>(in.shearRate + i * D * D) / rhoI;
         Vec<D> a = in.gravity;
         Real de = 0;
         // the walls' normal at i, weighted by how far inside its natural distance from them i
@@ -390,13 +392,13 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             if constexpr (Energy) de += 0.5 * f.m[j] * s * (vi - Eigen::Map<const Vec<D>>(f.v + j * D)).dot(gradW);
             if constexpr (VT == ViscosityType::laminar) {
                 Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
-            in.grid->minimumImage(rIJ);
+                in.grid->minimumImage(rIJ);
                 a += in.laminar.template acceleration<D>(f.m[j], rhoI, rhoJ, rIJ, rIJ.squaredNorm(), gradW.eval(),
                                                          (vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval());
             }
             if constexpr (VT == ViscosityType::stress)
-                a += in.stress.template acceleration<D>(f.m[j], epsOverRhoI, rhoJ,
-                                                        Eigen::Map<const Mat<D>>(in.shearRate + j * D * D), gradW.eval());
+                a += in.stress.template acceleration<D>(
+                    f.m[j], epsOverRhoI, rhoJ, Eigen::Map<const Mat<D>>(in.shearRate + j * D * D), gradW.eval());
             a -= (f.m[j] * s) * gradW;
         }
         for (std::int32_t k = 0; k < list.solidCount[i]; ++k) {
@@ -412,17 +414,18 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             if constexpr (VT == ViscosityType::artificial) {
                 if (in.viscosity && w.viscous) {
                     Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(w.x + j * D);
-            in.grid->minimumImage(rIJ);
-                    s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(w.viscousVelocity + j * D)).eval(), rIJ,
-                                                       rIJ.squaredNorm(), rhoI, rhoJ);
+                    in.grid->minimumImage(rIJ);
+                    s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(w.viscousVelocity + j * D)).eval(),
+                                                      rIJ, rIJ.squaredNorm(), rhoI, rhoJ);
                 }
             }
             if constexpr (VT == ViscosityType::laminar || VT == ViscosityType::stress) {
                 if (w.viscous) {
                     Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(w.x + j * D);
-            in.grid->minimumImage(rIJ);
-                    a += in.laminar.template acceleration<D>(w.m[j], rhoI, rhoJ, rIJ, rIJ.squaredNorm(), gradW.eval(),
-                                                             (vi - Eigen::Map<const Vec<D>>(w.viscousVelocity + j * D)).eval());
+                    in.grid->minimumImage(rIJ);
+                    a += in.laminar.template acceleration<D>(
+                        w.m[j], rhoI, rhoJ, rIJ, rIJ.squaredNorm(), gradW.eval(),
+                        (vi - Eigen::Map<const Vec<D>>(w.viscousVelocity + j * D)).eval());
                 }
             }
             a -= (w.m[j] * s) * gradW;

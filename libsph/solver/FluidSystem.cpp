@@ -22,7 +22,8 @@ FluidSystem<D>::FluidSystem(const Case& c, const RunControl& control, const Equa
     if (!control_.startFromLatest) {
         bool found = false;
         for (const auto& t : times)
-            if (std::fabs(t.value - control_.startTime) <= 1e-12 * std::max<Real>(1, std::fabs(t.value))) start = t, found = true;
+            if (std::fabs(t.value - control_.startTime) <= 1e-12 * std::max<Real>(1, std::fabs(t.value)))
+                start = t, found = true;
         if (!found)
             fail(c.system("controlDict").string() + ": 'startTime': no time folder for startTime " +
                  std::to_string(control_.startTime));
@@ -33,7 +34,9 @@ FluidSystem<D>::FluidSystem(const Case& c, const RunControl& control, const Equa
 
     bool haveFluid = false;
     for (std::size_t s = 0; s < sets_.size(); ++s) {
-        if (sets_[s].dimension() != D) fail(c.timePath(start.name).string() + "/" + sets_[s].name() + ".vtp: not a " + std::to_string(D) + "D set");
+        if (sets_[s].dimension() != D)
+            fail(c.timePath(start.name).string() + "/" + sets_[s].name() + ".vtp: not a " + std::to_string(D) +
+                 "D set");
         if (sets_[s].kind() == SetKind::fluid) {
             if (haveFluid) fail(c.timePath(start.name).string() + ": more than one fluid set");
             fluid_ = s, haveFluid = true;
@@ -45,20 +48,22 @@ FluidSystem<D>::FluidSystem(const Case& c, const RunControl& control, const Equa
     ParticleSet& fluid = sets_[fluid_];
     const auto spacing = fluid.attributes().find("particleSpacing");
     if (spacing == fluid.attributes().end() || spacing->second.empty())
-        fail(c.timePath(start.name).string() + "/fluid.vtp has no particleSpacing attribute: regenerate with sphGenerate");
+        fail(c.timePath(start.name).string() +
+             "/fluid.vtp has no particleSpacing attribute: regenerate with sphGenerate");
     dx_ = spacing->second[0];
     h_ = hdx * dx_;
-
 
     // the domain: controlDict, else the one this run started with, else the particles' box
     // (with a symmetry plane: and its mirror image) grown
     auto& attributes = fluid.attributes();
     if (control_.domain) {
         const auto& [lo, hi] = *control_.domain;
-        if (lo.size() != D || hi.size() != D) fail(control_.domainWhere + ": expected " + std::to_string(D) + " components");
+        if (lo.size() != D || hi.size() != D)
+            fail(control_.domainWhere + ": expected " + std::to_string(D) + " components");
         for (int d = 0; d < D; ++d) domain_.min[d] = lo[d], domain_.max[d] = hi[d];
     } else if (attributes.count("domainMin") && attributes.count("domainMax")) {
-        for (int d = 0; d < D; ++d) domain_.min[d] = attributes["domainMin"][d], domain_.max[d] = attributes["domainMax"][d];
+        for (int d = 0; d < D; ++d)
+            domain_.min[d] = attributes["domainMin"][d], domain_.max[d] = attributes["domainMax"][d];
     } else {
         domain_.min = Vec<D>::Constant(HUGE_VAL);
         domain_.max = Vec<D>::Constant(-HUGE_VAL);
@@ -96,8 +101,7 @@ void FluidSystem<D>::buildCells(Real support) {
     try {
         grid_ = CellGrid<D>::cover(domain_, 0.5 * support, 2, periodic_);
     } catch (const Error& e) {  // too many cells: say where the domain came from
-        fail((control_.domain ? control_.domainWhere
-                              : "the particles of " + startPath_ + " (system/sphGenerateDict)") +
+        fail((control_.domain ? control_.domainWhere : "the particles of " + startPath_ + " (system/sphGenerateDict)") +
              ": " + e.what() + ": check the geometry, or set a smaller domain in system/controlDict");
     }
     solidCells_.resize(solids_.size());
@@ -111,21 +115,23 @@ void FluidSystem<D>::buildCells(Real support) {
     }
     if (solids_.size() > 8) fail(startPath_ + ": more than 8 wall and body sets");
     // room for the neighbours of a particle compressed to densityRatio, with a margin
-    const Real supportVolume = D == 1 ? 2 * support : D == 2 ? M_PI * support * support
-                                                            : 4.0 / 3.0 * M_PI * support * support * support;
+    const Real supportVolume = D == 1   ? 2 * support
+                               : D == 2 ? M_PI * support * support
+                                        : 4.0 / 3.0 * M_PI * support * support * support;
     neighbours_.capacity =
         static_cast<std::size_t>(std::ceil(control_.densityRatio * supportVolume / std::pow(dx_, D))) + 8;
     {  // refuse a run the machine cannot hold, before the neighbour lists are allocated
         const ParticleSet& fluid = sets_[fluid_];
         std::size_t stateBytes = 0;
         for (const auto& s : sets_) stateBytes += s.bytes();
-        const double need = double(fluid.size()) * neighbours_.capacity * 2 * (sizeof(std::int32_t) + D * sizeof(Real)) +
-                            4.0 * stateBytes;  // the state, its sort buffers, images and integrator copies
+        const double need =
+            double(fluid.size()) * neighbours_.capacity * 2 * (sizeof(std::int32_t) + D * sizeof(Real)) +
+            4.0 * stateBytes;  // the state, its sort buffers, images and integrator copies
         const double have = availableMemoryBytes();
         if (need > have)
-            fail(startPath_ + ": " + std::to_string(fluid.size()) +
-                 " fluid particles need about " + formatBytes(need) + " of memory to run; the machine has " +
-                 formatBytes(have) + " available: coarsen dx in system/sphGenerateDict and run sphGenerate again");
+            fail(startPath_ + ": " + std::to_string(fluid.size()) + " fluid particles need about " + formatBytes(need) +
+                 " of memory to run; the machine has " + formatBytes(have) +
+                 " available: coarsen dx in system/sphGenerateDict and run sphGenerate again");
     }
 }
 
@@ -174,8 +180,9 @@ void FluidSystem<D>::sortIntoCells() {
     if (outside >= 0) {
         std::ostringstream s;
         s << "blow-up at t = " << time_ << " s (step " << step_ << "): fluid particle at "
-          << formatPoint<D>(fluid.data("position") + outside * D) << " left the domain [" << formatPoint<D>(domain_.min.data())
-          << ", " << formatPoint<D>(domain_.max.data()) << "] (domain in system/controlDict)";
+          << formatPoint<D>(fluid.data("position") + outside * D) << " left the domain ["
+          << formatPoint<D>(domain_.min.data()) << ", " << formatPoint<D>(domain_.max.data())
+          << "] (domain in system/controlDict)";
         fail(s.str());
     }
     fluid.reorder(fluidCells_.order());
@@ -212,8 +219,9 @@ void FluidSystem<D>::removeLeavingParticles() {
     a["removedParticles"][0] += removed;
     a["removedMass"][0] += mass;
     for (int d = 0; d < D; ++d) a["removedMomentum"][d] += momentum[d];
-    std::printf("  removed %zu fluid particle(s) leaving the domain at t = %.9g s (mass %.6g kg); in all %.0f, %.6g kg\n",
-                removed, time_, mass, a["removedParticles"][0], a["removedMass"][0]);
+    std::printf(
+        "  removed %zu fluid particle(s) leaving the domain at t = %.9g s (mass %.6g kg); in all %.0f, %.6g kg\n",
+        removed, time_, mass, a["removedParticles"][0], a["removedMass"][0]);
 }
 
 template <int D>
@@ -307,9 +315,8 @@ void FluidSystem<D>::checkState() const {
     std::ostringstream s;
     s << "blow-up at t = " << time_ << " s (step " << step_ << "): fluid particle at " << formatPoint<D>(x + bad * D)
       << " has density " << rho[bad] << " kg/m^3 (limits [" << rhoMin << ", " << rhoMax
-      << "], limits.densityRatio in system/controlDict) and speed "
-      << Eigen::Map<const Vec<D>>(v + bad * D).norm() << " m/s (limit " << vMax
-      << ", limits.speed). Reduce CFL or dx, or check the set-up.";
+      << "], limits.densityRatio in system/controlDict) and speed " << Eigen::Map<const Vec<D>>(v + bad * D).norm()
+      << " m/s (limit " << vMax << ", limits.speed). Reduce CFL or dx, or check the set-up.";
     if (rho[bad] < rhoMin && !eos_.gas() && !eos_.hasFloor())
         s << " The liquid is in tension there (a jet or spray pulling itself apart): a cavitation floor,"
              " equationOfState.minimumPressure in constant/fluidProperties (e.g. -1.0e5 Pa with p = 0 the"

@@ -33,7 +33,8 @@ public:
     FluidSystem() = default;
     //- The start state of case c (controlDict startFrom/startTime), with h = hdx dx, and the
     //  domain: controlDict's, else the one the run started with, else the particles' box grown
-    FluidSystem(const Case& c, const RunControl& control, const EquationOfState& eos, Real hdx, const TimeStepLimits& limits);
+    FluidSystem(const Case& c, const RunControl& control, const EquationOfState& eos, Real hdx,
+                const TimeStepLimits& limits);
     //- The cell grid for a kernel support, the solid sets sorted into their cells, and room
     //  for the neighbour lists (a run the machine cannot hold is refused here)
     void buildCells(Real support);

@@ -23,14 +23,19 @@ void checkSchemeChoices(const SchemeSettings& s, const Dictionary& d) {
 void checkCaseChoices(const SchemeSettings& s, const RunControl& control, const CaseTraits& t, const Case& c) {
     const std::string schemes = c.system("sphSchemes").string();
     if (control.removeLeaving && (s.arkode() || s.predictorCorrector()))
-        fail(c.system("controlDict").string() + ": 'leavingDomain': remove works with the kickDriftKick integrator only "
+        fail(c.system("controlDict").string() +
+             ": 'leavingDomain': remove works with the kickDriftKick integrator only "
              "(system/sphSchemes integrator)");
     if (t.gas) {
-        if (t.solids) fail(c.constant("fluidProperties").string() + ": the idealGas runs without walls or bodies so far");
+        if (t.solids)
+            fail(c.constant("fluidProperties").string() + ": the idealGas runs without walls or bodies so far");
         if (s.arkode() || s.predictorCorrector())
             fail(schemes + ": 'integrator': only kickDriftKick integrates the energy equation");
-        if (s.shifting) fail(schemes + ": 'shifting': particle shifting is for liquids (it does not carry the internal energy)");
-        if (s.stress()) fail(schemes + ": 'viscosity': the stress viscosity is for liquids (the energy equation does not carry it)");
+        if (s.shifting)
+            fail(schemes + ": 'shifting': particle shifting is for liquids (it does not carry the internal energy)");
+        if (s.stress())
+            fail(schemes +
+                 ": 'viscosity': the stress viscosity is for liquids (the energy equation does not carry it)");
     }
     if (t.symmetryPlane && s.arkode()) fail(schemes + ": 'integrator': arkode does not support the symmetry plane");
 }

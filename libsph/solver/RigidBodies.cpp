@@ -13,8 +13,8 @@
 namespace sph {
 
 template <int D>
-void RigidBodies<D>::read(const Case& c, FluidSystem<D>& sys, const SymmetryPlaneBoundary<D>& symmetry, const Vec<D>& gravity,
-                          const SchemeSettings& scheme) {
+void RigidBodies<D>::read(const Case& c, FluidSystem<D>& sys, const SymmetryPlaneBoundary<D>& symmetry,
+                          const Vec<D>& gravity, const SchemeSettings& scheme) {
     motions_.clear();
     motions_.resize(sys.solidCount());
     freeBodies_.assign(sys.solidCount(), nullptr);
@@ -31,7 +31,8 @@ void RigidBodies<D>::read(const Case& c, FluidSystem<D>& sys, const SymmetryPlan
             for (std::size_t s = 0; s < sys.solidCount(); ++s)
                 if (sys.solid(s).kind() == SetKind::body) names.push_back(sys.solid(s).name());
             body.error("name", "no body '" + name + "' in the start time folder" +
-                                   (names.empty() ? std::string(" (it has none)") : "; did you mean '" + closestMatch(name, names) + "'?") +
+                                   (names.empty() ? std::string(" (it has none)")
+                                                  : "; did you mean '" + closestMatch(name, names) + "'?") +
                                    " (bodies are made by sphGenerate from the bodies of system/sphGenerateDict)");
         }
         const Dictionary motion = body.subDict("motion");
@@ -41,8 +42,9 @@ void RigidBodies<D>::read(const Case& c, FluidSystem<D>& sys, const SymmetryPlan
         if (motions_[k] && motions_[k]->turns()) {
             auto& attributes = sys.solid(k).attributes();
             if (!attributes.count("referencePoint") || !attributes.count("displacement"))
-                motion.error(freeBodies_[k] ? "freeMotion" : "rotation",
-                             "body '" + name + "' has no referencePoint or displacement: regenerate the case with sphGenerate");
+                motion.error(
+                    freeBodies_[k] ? "freeMotion" : "rotation",
+                    "body '" + name + "' has no referencePoint or displacement: regenerate the case with sphGenerate");
             attributes.emplace("orientation", unturnedOrientation<D>());  // turned since generation (RigidRotation.hpp)
         }
         setVelocity(sys, k, sys.time());
@@ -65,7 +67,8 @@ void RigidBodies<D>::setVelocity(FluidSystem<D>& sys, std::size_t k, Real t) {
     const Vec<D> v = motions_[k]->velocity(t);
     bodyAcceleration_[k] = motions_[k]->acceleration(t);
     if (!motions_[k]->turns()) {
-        for (std::size_t i = 0; i < set.size(); ++i) set.vec<D>("velocity", i) = motions_[k]->velocityAt(set.vec<D>("position", i), t);
+        for (std::size_t i = 0; i < set.size(); ++i)
+            set.vec<D>("velocity", i) = motions_[k]->velocityAt(set.vec<D>("position", i), t);
         particleAcceleration_[k].clear();
         return;
     }
@@ -76,7 +79,8 @@ void RigidBodies<D>::setVelocity(FluidSystem<D>& sys, std::size_t k, Real t) {
     for (std::size_t i = 0; i < set.size(); ++i) {
         const Vec<D> r = set.vec<D>("position", i) - ref;
         set.vec<D>("velocity", i) = v + cross<D>(omega, r);
-        Eigen::Map<Vec<D>>(particleAcceleration_[k].data() + i * D) = bodyAcceleration_[k] + turningAcceleration<D>(omega, alpha, r);
+        Eigen::Map<Vec<D>>(particleAcceleration_[k].data() + i * D) =
+            bodyAcceleration_[k] + turningAcceleration<D>(omega, alpha, r);
     }
 }
 
@@ -108,7 +112,8 @@ void RigidBodies<D>::move(FluidSystem<D>& sys, Real dt) {
         }
         const long outside = sys.solidCells(k).build(sys.grid(), x, set.size());
         if (outside >= 0)
-            fail("body '" + set.name() + "' left the domain at t = " + std::to_string(sys.time()) + " s: enlarge domain in system/controlDict");
+            fail("body '" + set.name() + "' left the domain at t = " + std::to_string(sys.time()) +
+                 " s: enlarge domain in system/controlDict");
         set.reorder(sys.solidCells(k).order());
         setVelocity(sys, k, sys.time() + dt);
     }
@@ -140,9 +145,11 @@ template <int D>
 void RigidBodies<D>::startRecords(const Case& c, FluidSystem<D>& sys, const Loads& loadsOn) {
     for (std::size_t k = 0; k < sys.solidCount(); ++k)
         if (FreeBody<D>* body = freeBodies_[k]) {
-            if (!sys.solid(k).attributes().count("fluidForce")) updateFreeBodyLoads(k, loadsOn);  // a fresh start; a restart has them
+            if (!sys.solid(k).attributes().count("fluidForce"))
+                updateFreeBodyLoads(k, loadsOn);  // a fresh start; a restart has them
             body->storeState(sys.solid(k));
-            body->openRecord(openTable(c, c.root() / "postProcessing" / "bodies" / sys.startName() / (sys.solid(k).name() + ".dat")));
+            body->openRecord(openTable(
+                c, c.root() / "postProcessing" / "bodies" / sys.startName() / (sys.solid(k).name() + ".dat")));
             body->record(sys.time());
         }
 }

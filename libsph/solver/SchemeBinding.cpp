@@ -36,10 +36,9 @@ decltype(auto) withDiffusion(DensityDiffusionType type, F&& f) {
 template <int D>
 SolidArrays<D> Simulation<D>::solidArrays(std::size_t k) {
     ParticleSet& solid = sys_.solid(k);
-    return SolidArrays<D>{solid.data("position"), solid.data("velocity"), solid.data("density"),
-                          solid.data("pressure"), viscousVelocity_[k].data(), solid.size(), bodies_.acceleration(k),
-                          bodies_.particleAcceleration(k),
-                          solid.data("normal")};
+    return SolidArrays<D>{solid.data("position"),  solid.data("velocity"),          solid.data("density"),
+                          solid.data("pressure"),  viscousVelocity_[k].data(),      solid.size(),
+                          bodies_.acceleration(k), bodies_.particleAcceleration(k), solid.data("normal")};
 }
 
 template <int D>
@@ -52,7 +51,9 @@ void Simulation<D>::bindScheme() {
         kernelW_ = [k = KernelAt<K, D>(sys_.h())](Real r) { return k.W(r); };
         scheme_.shift.inverseWdx = 1 / KernelAt<K, D>(sys_.h()).W(sys_.dx());
         scheme_.shift.surfaceDivergence = scheme_.surfaceDivergence ? *scheme_.surfaceDivergence : 0.75 * D;
-        densityGradient_ = [](const RatesInput<D>& in, Real* out) { computeRenormalisedDensityGradient<D, K>(in, out); };
+        densityGradient_ = [](const RatesInput<D>& in, Real* out) {
+            computeRenormalisedDensityGradient<D, K>(in, out);
+        };
         densitySum_ = [](const RatesInput<D>& in, bool normalised, Real* rho, NeighbourList<D>& list,
                          const ShiftSums<D>* shift) { computeDensitySum<D, K>(in, normalised, rho, list, shift); };
         dynamicWalls_ = [this](const FluidArrays<D>& f, std::size_t k, Real dt) {
@@ -63,9 +64,9 @@ void Simulation<D>::bindScheme() {
             // and the fluid's mirror image across the symmetry plane (its state refreshed first)
             const Mirror* mirror = fluidImage();
             const FluidNeighbours<D> image = mirror ? mirror->fluid() : FluidNeighbours<D>{};
-            extrapolateWallPressure<D, K>(sys_.grid(), sys_.fluidCells().start(), f, sys_.solidCells(k).cellOfParticle(),
-                                          solidArrays(k), Vec<D>(gravity_ + bodyForce_), sys_.h(), eos_,
-                                          mirror ? &image : nullptr);
+            extrapolateWallPressure<D, K>(sys_.grid(), sys_.fluidCells().start(), f,
+                                          sys_.solidCells(k).cellOfParticle(), solidArrays(k),
+                                          Vec<D>(gravity_ + bodyForce_), sys_.h(), eos_, mirror ? &image : nullptr);
         };
         withPressureGradient(scheme_.pressureGradient, [&](auto pg) {
             constexpr PressureGradientForm PG = decltype(pg)::value;
@@ -75,17 +76,17 @@ void Simulation<D>::bindScheme() {
                 const LaminarViscosity laminar{nu_, sys_.h()};
                 const bool viscous = scheme_.noSlip;
                 const FluidArrays<D> f{fluid.data("position"), fluid.data("velocity"), fluid.data("density"),
-                                       fluid.data("pressure"), fluid.data("mass"), fluid.size()};
+                                       fluid.data("pressure"), fluid.data("mass"),     fluid.size()};
                 // (with arkode the fluid is not in cell order: Simulation::solidLoads refuses)
                 const WallImpact impact = wallImpact();
                 auto loadsFrom = [&](const std::vector<Label>& start, const FluidArrays<D>& fluidArrays,
                                      const Real* fluidNormal, const Real* fluidNormalVelocity) {
-                    return computeSolidLoads<D, K, PG>(sys_.grid(), start, fluidArrays, sys_.solidCells(k).cellOfParticle(),
-                                                       solidArrays(k), solid.data("mass"), sys_.h(),
-                                                       viscous && scheme_.artificial() ? &artificial_ : nullptr,
-                                                       // the stress viscosity's walls act through Morris's pair term too
-                                                       viscous && scheme_.newtonian() ? &laminar : nullptr,
-                                                       reference, impact, fluidNormal, fluidNormalVelocity);
+                    return computeSolidLoads<D, K, PG>(
+                        sys_.grid(), start, fluidArrays, sys_.solidCells(k).cellOfParticle(), solidArrays(k),
+                        solid.data("mass"), sys_.h(), viscous && scheme_.artificial() ? &artificial_ : nullptr,
+                        // the stress viscosity's walls act through Morris's pair term too
+                        viscous && scheme_.newtonian() ? &laminar : nullptr, reference, impact, fluidNormal,
+                        fluidNormalVelocity);
                 };
                 // the fluid particles' wall normals of the last acceleration pass (WallImpact.hpp)
                 const bool normals = impact.on() && wallNormal_.size() == fluid.size() * D;
@@ -102,12 +103,14 @@ void Simulation<D>::bindScheme() {
                         imageNormalVelocity.resize(mirror->of.size());
                         for (std::size_t q = 0; q < mirror->of.size(); ++q) {
                             for (int d = 0; d < D; ++d)
-                                imageNormal[q * D + d] = (d == symmetry_.axis() ? -1 : 1) * wallNormal_[mirror->of[q] * D + d];
+                                imageNormal[q * D + d] =
+                                    (d == symmetry_.axis() ? -1 : 1) * wallNormal_[mirror->of[q] * D + d];
                             imageNormalVelocity[q] = wallNormalVelocity_[mirror->of[q]];
                         }
                     }
-                    const SolidLoads<D> fromImage = loadsFrom(*image.start, image.arrays, normals ? imageNormal.data() : nullptr,
-                                                              normals ? imageNormalVelocity.data() : nullptr);
+                    const SolidLoads<D> fromImage =
+                        loadsFrom(*image.start, image.arrays, normals ? imageNormal.data() : nullptr,
+                                  normals ? imageNormalVelocity.data() : nullptr);
                     loads.pressureForce += fromImage.pressureForce;
                     loads.viscousForce += fromImage.viscousForce;
                     loads.moment += fromImage.moment;
@@ -159,7 +162,6 @@ void Simulation<D>::bindScheme() {
             });
         });
     });
-
 }
 
 template void Simulation<1>::bindScheme();

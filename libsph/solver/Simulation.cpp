@@ -54,7 +54,8 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     ensureField(fluid, "densityRate", "kg/(m^3 s)", 1, present);
     if (eos_.gas()) {
         if (!fluid.hasField("internalEnergy"))
-            fail(start + "/fluid.vtp has no internalEnergy, which the idealGas equation of "
+            fail(start +
+                 "/fluid.vtp has no internalEnergy, which the idealGas equation of "
                  "state needs: regenerate with sphGenerate");
         ensureField(fluid, "energyRate", "W/kg", 1, present);
         ensureField(fluid, "energyRateOfAcceleration", "W s^2/(kg m)", 1, present);
@@ -65,15 +66,17 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     const bool halved = sym != attributes.end() && sym->second.size() == 2;
     checkCaseChoices(scheme_, control_, {eos_.gas(), sys_.solidCount() > 0, halved}, c);
     if (halved)
-        symmetry_ = SymmetryPlaneBoundary<D>(static_cast<int>(sym->second[0]), sym->second[1], kernelSupport(scheme_.kernel) * sys_.h());
+        symmetry_ = SymmetryPlaneBoundary<D>(static_cast<int>(sym->second[0]), sym->second[1],
+                                             kernelSupport(scheme_.kernel) * sys_.h());
     bodies_.read(c, sys_, symmetry_, gravity_, scheme_);
     if (scheme_.damping)
-        damping_ = DampingZone<D>::setUp(fluid, gravity_, sys_.dx(), sys_.periodic(), symmetry_.axis(), scheme_.dampingWidth,
-                                         scheme_.dampingRate.value_or(9 * eos_.c0 / scheme_.dampingWidth),
-                                         c.system("sphSchemes").string());
+        damping_ = DampingZone<D>::setUp(
+            fluid, gravity_, sys_.dx(), sys_.periodic(), symmetry_.axis(), scheme_.dampingWidth,
+            scheme_.dampingRate.value_or(9 * eos_.c0 / scheme_.dampingWidth), c.system("sphSchemes").string());
     warnOfReflections(sys_.periodic(), log);
     sys_.buildCells(kernelSupport(scheme_.kernel) * sys_.h());
-    for (std::size_t k = 0; k < sys_.solidCount(); ++k) viscousVelocity_.emplace_back(sys_.solid(k).field("velocity").values);
+    for (std::size_t k = 0; k < sys_.solidCount(); ++k)
+        viscousVelocity_.emplace_back(sys_.solid(k).field("velocity").values);
     bindScheme();
 
     if (control_.nThreads > 0) omp_set_num_threads(control_.nThreads);
@@ -87,13 +90,12 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         if (!scheme_.predictorCorrector()) std::swap(unused, fluid.field("densityRate").values);
         evaluateAcceleration();
     }
-    integrator_ = IntegratorSelector<D>::New(Dictionary::read(c.system("sphSchemes"), "sphSchemes"), "integrator", *this,
-                                             {scheme_.arkodeRelativeTolerance, sys_.dx(), eos_.c0, eos_.rho0});
+    integrator_ = IntegratorSelector<D>::New(Dictionary::read(c.system("sphSchemes"), "sphSchemes"), "integrator",
+                                             *this, {scheme_.arkodeRelativeTolerance, sys_.dx(), eos_.c0, eos_.rho0});
     bodies_.startRecords(c, sys_, solidLoads_);
     functions_ = makeFunctionObjects<D>(c, sys_.startName(), *this);
     if (log) printHeader(sys_.startName());
 }
-
 
 template <int D>
 void Simulation<D>::ratesOf(const FluidArrays<D>& f, Real* densityRate, Real* acceleration) {
@@ -109,18 +111,16 @@ void Simulation<D>::ratesOf(const FluidArrays<D>& f, Real* densityRate, Real* ac
     acceleration_(in, sys_.neighbours(), acceleration, nullptr);
 }
 
-
-
 template <int D>
 SolidLoads<D> Simulation<D>::solidLoads(const std::string& set) const {
     if (integrator_->keepsStoredOrder())
-        fail("the forces function object needs the fluid in cell order (the kickDriftKick or predictorCorrector integrator)");
+        fail(
+            "the forces function object needs the fluid in cell order (the kickDriftKick or predictorCorrector integrator)");
 
     for (std::size_t k = 0; k < sys_.solidCount(); ++k)
         if (sys_.solid(k).name() == set) return solidLoads_(k, referencePoint(set));
     fail("no wall or body set '" + set + "'");
 }
-
 
 template <int D>
 template <class F>
@@ -164,7 +164,6 @@ Real Simulation<D>::interpolate(const std::string& name, int component, const Ve
     return weight > 0 ? sum / weight : std::nan("");
 }
 
-
 template <int D>
 typename SimulationState<D>::SurfaceSample Simulation<D>::sampleSurface(const std::string& set, const Vec<D>& x) const {
     const std::size_t k = solidIndex(set);
@@ -196,37 +195,41 @@ void Simulation<D>::printHeader(const std::string& startName) const {
     std::printf("sphSolve: %dD, %zu particles (", D, total);
     for (std::size_t s = 0; s < sys_.sets().size(); ++s)
         std::printf("%s%s %zu", s ? ", " : "", sys_.sets()[s].name().c_str(), sys_.sets()[s].size());
-    std::printf("), %d threads, %s precision\n", omp_get_max_threads(), sizeof(Real) == sizeof(double) ? "double" : "single");
+    std::printf("), %d threads, %s precision\n", omp_get_max_threads(),
+                sizeof(Real) == sizeof(double) ? "double" : "single");
     std::printf("Run id: %s\n", runId().c_str());
-    std::printf("Scheme: %s kernel, h = %g m (%g dx), c0 = %g m/s, %s viscosity %g, "
-                "density diffusion %s delta %g\n",
-                scheme_.kernel.c_str(), sys_.h(), scheme_.hdx, eos_.c0,
-                scheme_.laminar() ? "laminar, nu" : scheme_.stress() ? "stress (Liu & Liu), nu" : "artificial, alpha",
-                scheme_.newtonian() ? nu_ : scheme_.artificial() ? scheme_.alpha : 0.0,
-                scheme_.diffusion == DensityDiffusionType::none ? "none"
-                : scheme_.diffusion == DensityDiffusionType::fourtakas ? "fourtakas"
-                : scheme_.diffusion == DensityDiffusionType::antuono   ? "antuono"
-                                                                       : "molteniColagrossi",
-                scheme_.delta);
+    std::printf(
+        "Scheme: %s kernel, h = %g m (%g dx), c0 = %g m/s, %s viscosity %g, "
+        "density diffusion %s delta %g\n",
+        scheme_.kernel.c_str(), sys_.h(), scheme_.hdx, eos_.c0,
+        scheme_.laminar()  ? "laminar, nu"
+        : scheme_.stress() ? "stress (Liu & Liu), nu"
+                           : "artificial, alpha",
+        scheme_.newtonian()    ? nu_
+        : scheme_.artificial() ? scheme_.alpha
+                               : 0.0,
+        scheme_.diffusion == DensityDiffusionType::none        ? "none"
+        : scheme_.diffusion == DensityDiffusionType::fourtakas ? "fourtakas"
+        : scheme_.diffusion == DensityDiffusionType::antuono   ? "antuono"
+                                                               : "molteniColagrossi",
+        scheme_.delta);
     if (!eos_.gas())
         std::printf("Liquid: pressure floor (cavitation) %s; walls: %s\n",
                     eos_.hasFloor() ? (formatNumber(eos_.minimumPressure) + " Pa").c_str() : "none",
                     scheme_.dynamicWalls() ? "dynamic boundary particles"
-                    : scheme_.wallImpact ? "adami, contact with the water-hammer pressure of an approach (impact acoustic)"
-                                         : "adami (impact none)");
+                    : scheme_.wallImpact
+                        ? "adami, contact with the water-hammer pressure of an approach (impact acoustic)"
+                        : "adami (impact none)");
     if (scheme_.shifting)
         std::printf("Particle shifting: fickian, coefficient %g, at most %g dx a step, free surface where div r < %g\n",
                     scheme_.shift.coefficient, scheme_.shift.maxShift, scheme_.shift.surfaceDivergence);
-    std::printf("Integrator: %s\n", scheme_.arkode() ? "arkode (SUNDIALS ERKStep, adaptive, order 4)"
-                                     : scheme_.predictorCorrector() ? "predictorCorrector (Monaghan)"
-                                                    : "kickDriftKick (Stormer-Verlet)");
-    std::printf("Starting from time %s (t = %.9g s) to endTime %g s, writing every %g s\n\n", startName.c_str(), sys_.time(),
-                control_.endTime, control_.writeInterval);
+    std::printf("Integrator: %s\n", scheme_.arkode()               ? "arkode (SUNDIALS ERKStep, adaptive, order 4)"
+                                    : scheme_.predictorCorrector() ? "predictorCorrector (Monaghan)"
+                                                                   : "kickDriftKick (Stormer-Verlet)");
+    std::printf("Starting from time %s (t = %.9g s) to endTime %g s, writing every %g s\n\n", startName.c_str(),
+                sys_.time(), control_.endTime, control_.writeInterval);
     std::fflush(stdout);
 }
-
-
-
 
 template <int D>
 RatesInput<D> Simulation<D>::ratesInput() {
@@ -238,9 +241,18 @@ RatesInput<D> Simulation<D>::ratesInput() {
 
 template <int D>
 RatesInput<D> Simulation<D>::ratesInput(const FluidArrays<D>& f) {
-    RatesInput<D> in{&sys_.grid(), &sys_.fluidCells().start(), &sys_.fluidCells().cellOfParticle(), f, {}, Vec<D>(gravity_ + bodyForce_),
-                     gravity_.norm() > 0 ? Vec<D>(-gravity_.normalized()) : Vec<D>::Zero(), sys_.h(), scheme_.artificial(),
-                     artificial_, LaminarViscosity{nu_, sys_.h()}, ViscousStress{nu_}};
+    RatesInput<D> in{&sys_.grid(),
+                     &sys_.fluidCells().start(),
+                     &sys_.fluidCells().cellOfParticle(),
+                     f,
+                     {},
+                     Vec<D>(gravity_ + bodyForce_),
+                     gravity_.norm() > 0 ? Vec<D>(-gravity_.normalized()) : Vec<D>::Zero(),
+                     sys_.h(),
+                     scheme_.artificial(),
+                     artificial_,
+                     LaminarViscosity{nu_, sys_.h()},
+                     ViscousStress{nu_}};
     if (scheme_.stress()) in.shearRate = shearRate_.data();
     for (std::size_t k = 0; k < sys_.solidCount(); ++k) {
         const ParticleSet& solid = sys_.solid(k);
@@ -250,13 +262,14 @@ RatesInput<D> Simulation<D>::ratesInput(const FluidArrays<D>& f) {
         const bool slides = bodies_.slides(k);
         if (slides && restingVelocity_.size() < solid.size() * D) restingVelocity_.assign(solid.size() * D, 0);
         in.solids.push_back({&sys_.solidCells(k).start(), solid.data("position"),
-                             slides ? restingVelocity_.data() : solid.data("velocity"),
-                             solid.data("density"), solid.data("pressure"), solid.data("mass"),
-                             viscousVelocity_[k].data(), scheme_.noSlip, solid.data("normal")});
+                             slides ? restingVelocity_.data() : solid.data("velocity"), solid.data("density"),
+                             solid.data("pressure"), solid.data("mass"), viscousVelocity_[k].data(), scheme_.noSlip,
+                             solid.data("normal")});
     }
     for (const Mirror& m : symmetry_.mirrors())
         in.solids.push_back({&m.cells.start(), m.x.data(), m.v.data(), m.rho.data(), m.p.data(), m.m.data(),
-                             m.viscous.data(), m.source < 0 || scheme_.noSlip, m.source < 0 ? nullptr : m.normal.data()});
+                             m.viscous.data(), m.source < 0 || scheme_.noSlip,
+                             m.source < 0 ? nullptr : m.normal.data()});
     in.impact = wallImpact();
     if (in.impact.on()) {
         wallNormal_.resize(f.n * D);
@@ -329,9 +342,11 @@ void Simulation<D>::evaluateAcceleration() {
     RatesInput<D> in = ratesInput();
     double t0 = wallSeconds();
     if (!scheme_.dynamicWalls()) {
-        refreshMirrors(SymmetryPlaneBoundary<D>::Of::fluid);  // the fluid's image, which the walls' extrapolation includes
+        refreshMirrors(
+            SymmetryPlaneBoundary<D>::Of::fluid);  // the fluid's image, which the walls' extrapolation includes
         for (std::size_t k = 0; k < sys_.solidCount(); ++k) wallPressure_(in.fluid, k);
-        refreshMirrors(SymmetryPlaneBoundary<D>::Of::solids);  // then the walls' images, with the pressure just extrapolated
+        refreshMirrors(
+            SymmetryPlaneBoundary<D>::Of::solids);  // then the walls' images, with the pressure just extrapolated
     } else {
         refreshMirrors();
     }
@@ -344,7 +359,8 @@ void Simulation<D>::evaluateAcceleration() {
     acceleration_(in, sys_.neighbours(), sys_.fluid().data("acceleration"),
                   eos_.gas() ? sys_.fluid().data("energyRate") : nullptr);
     if (eos_.gas())
-        energyRateOf_(in, sys_.neighbours(), sys_.fluid().data("acceleration"), sys_.fluid().data("energyRateOfAcceleration"));
+        energyRateOf_(in, sys_.neighbours(), sys_.fluid().data("acceleration"),
+                      sys_.fluid().data("energyRateOfAcceleration"));
     times_.wallPressure += t1 - t0;
     times_.acceleration += wallSeconds() - t1;
 }
@@ -366,7 +382,8 @@ void Simulation<D>::finishStep(Real dt) {
         damping_.damp(dt, sys_.fluid(), eos_, gravity_);
         updatePressure();
     }
-    bodies_.updateFreeBodyLoads(sys_, solidLoads_);  // for the next step (before the shift: the state the walls' pressure is of)
+    bodies_.updateFreeBodyLoads(
+        sys_, solidLoads_);  // for the next step (before the shift: the state the walls' pressure is of)
     if (scheme_.shifting) {
         shiftParticles(dt);
         updatePressure();
@@ -377,7 +394,6 @@ void Simulation<D>::finishStep(Real dt) {
     sys_.checkState();
 }
 
-
 template <int D>
 void Simulation<D>::shiftParticles(Real dt) {
     ParticleSet& fluid = sys_.fluid();
@@ -387,8 +403,8 @@ void Simulation<D>::shiftParticles(Real dt) {
 #pragma omp parallel for reduction(max : v2) schedule(static)
     for (std::size_t i = 0; i < n; ++i) v2 = std::max(v2, Eigen::Map<const Vec<D>>(v + i * D).squaredNorm());
     shiftVector_.resize(n * D), shiftVelocity_.resize(n * D), shiftDensity_.resize(n);
-    computeShift<D>(shiftSums_, scheme_.shift, sys_.h() * std::sqrt(v2) * dt, sys_.dx(), shiftVector_.data(), shiftVelocity_.data(),
-                    shiftDensity_.data());
+    computeShift<D>(shiftSums_, scheme_.shift, sys_.h() * std::sqrt(v2) * dt, sys_.dx(), shiftVector_.data(),
+                    shiftVelocity_.data(), shiftDensity_.data());
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         rho[i] += shiftDensity_[i];
@@ -400,9 +416,6 @@ void Simulation<D>::shiftParticles(Real dt) {
         symmetry_.reflect(x + i * D);
     }
 }
-
-
-
 
 template <int D>
 void Simulation<D>::write(const std::string& name) {
@@ -451,18 +464,21 @@ int Simulation<D>::run() {
         }
         if (sys_.step() % control_.logInterval == 0 || writeNow || done || (terminal && seconds() > nextBar)) {
             const double elapsed = seconds();
-            const double rate = static_cast<double>(particles) * (sys_.step() - firstStep) / std::max<double>(elapsed, 1e-9);
+            const double rate =
+                static_cast<double>(particles) * (sys_.step() - firstStep) / std::max<double>(elapsed, 1e-9);
             const double eta = elapsed * (end - sys_.time()) / std::max<double>(sys_.time() - startTime, 1e-30);
             if (terminal) {  // one line, redrawn: a progress bar
                 const int width = 30, filled = static_cast<int>(width * (sys_.time() - startTime) / (end - startTime));
                 std::printf("\r[%s%s] %3.0f%%  Time = %-10.6g step %-8ld %.3g particle-steps/s  ETA %.0f s   ",
                             std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
                             100.0 * (sys_.time() - startTime) / (end - startTime), sys_.time(), sys_.step(), rate, eta);
-                if (writeNow) std::printf("\n  written %s\n", Case::timeName(sys_.time(), control_.timePrecision).c_str());
+                if (writeNow)
+                    std::printf("\n  written %s\n", Case::timeName(sys_.time(), control_.timePrecision).c_str());
                 nextBar = elapsed + 0.5;
             } else {
-                std::printf("Time = %-10.6g dt = %.3e  step %-8ld |v|max %-9.3g %.3g particle-steps/s  elapsed %.1f s  ETA %.0f s%s\n",
-                            sys_.time(), dt, sys_.step(), sys_.maxSpeed(), rate, elapsed, eta, writeNow ? "  (written)" : "");
+                std::printf(
+                    "Time = %-10.6g dt = %.3e  step %-8ld |v|max %-9.3g %.3g particle-steps/s  elapsed %.1f s  ETA %.0f s%s\n",
+                    sys_.time(), dt, sys_.step(), sys_.maxSpeed(), rate, elapsed, eta, writeNow ? "  (written)" : "");
             }
             std::fflush(stdout);
         }
@@ -470,8 +486,9 @@ int Simulation<D>::run() {
         if (const int signal = interruptSignal()) {
             const std::string name = Case::timeName(sys_.time(), std::max<double>(control_.timePrecision, 12));
             write(name);
-            std::printf("\nInterrupted (signal %d) at t = %.12g s: state written to %s; restart with startFrom latestTime\n",
-                        signal, sys_.time(), name.c_str());
+            std::printf(
+                "\nInterrupted (signal %d) at t = %.12g s: state written to %s; restart with startFrom latestTime\n",
+                signal, sys_.time(), name.c_str());
             return 128 + signal;
         }
     }
@@ -486,9 +503,10 @@ int Simulation<D>::run() {
     std::printf("Neighbours per fluid particle (fluid and solid, last step): %.1f\n",
                 static_cast<double>(pairCount()) / std::max<std::size_t>(1, particles));
     const PhaseTimes& p = times_;
-    std::printf("Time in: sort %.1f s, density rate %.1f s, wall pressure %.1f s, acceleration %.1f s, "
-                "update and checks %.1f s\n",
-                p.sort, p.densityRate, p.wallPressure, p.acceleration, p.update);
+    std::printf(
+        "Time in: sort %.1f s, density rate %.1f s, wall pressure %.1f s, acceleration %.1f s, "
+        "update and checks %.1f s\n",
+        p.sort, p.densityRate, p.wallPressure, p.acceleration, p.update);
     return 0;
 }
 
@@ -514,9 +532,12 @@ int runSolver(const Case& given, bool dryRun) {
     if (times.empty()) fail(c.root().string() + ": no time folder to start from: run sphGenerate first");
     const auto sets = readTimeFolder(c, times.front().name);
     switch (sets.front().dimension()) {
-        case 1: return runOrCheck<1>(c, dryRun);
-        case 2: return runOrCheck<2>(c, dryRun);
-        default: return runOrCheck<3>(c, dryRun);
+        case 1:
+            return runOrCheck<1>(c, dryRun);
+        case 2:
+            return runOrCheck<2>(c, dryRun);
+        default:
+            return runOrCheck<3>(c, dryRun);
     }
 }
 

@@ -16,9 +16,6 @@
 
 namespace sph {
 
-
-
-
 template <int D>
 void Simulation<D>::warnOfReflections(const std::array<bool, D>& periodic, bool log) const {
     // a pressure wave leaves a moving body at c0, and comes back from the far side of the
@@ -58,22 +55,20 @@ void Simulation<D>::warnOfReflections(const std::array<bool, D>& periodic, bool 
         const Real back = sys_.time() + 2 * nearest / eos_.c0;
         if (!log || back >= control_.endTime) continue;
         if (scheme_.damping)
-            std::printf("Note: a pressure wave from body '%s' reaches the wall %.3g m away and could come back at "
-                        "t = %.4g s, before endTime %.4g s (c0 = %g m/s); the damping zone (%.3g m) keeps about "
-                        "%.2g of its amplitude\n",
-                        body.name().c_str(), nearest, back, control_.endTime, eos_.c0, damping_.width,
-                        std::exp(-2 * damping_.rate * damping_.width / (3 * eos_.c0)));
+            std::printf(
+                "Note: a pressure wave from body '%s' reaches the wall %.3g m away and could come back at "
+                "t = %.4g s, before endTime %.4g s (c0 = %g m/s); the damping zone (%.3g m) keeps about "
+                "%.2g of its amplitude\n",
+                body.name().c_str(), nearest, back, control_.endTime, eos_.c0, damping_.width,
+                std::exp(-2 * damping_.rate * damping_.width / (3 * eos_.c0)));
         else
-            std::printf("Warning: a pressure wave from body '%s' reflected by the wall %.3g m away comes back at "
-                        "t = %.4g s, before endTime %.4g s (c0 = %g m/s): enlarge the tank, damp the waves "
-                        "(sphSchemes damping) or end the run earlier if the body's loads matter after it\n",
-                        body.name().c_str(), nearest, back, control_.endTime, eos_.c0);
+            std::printf(
+                "Warning: a pressure wave from body '%s' reflected by the wall %.3g m away comes back at "
+                "t = %.4g s, before endTime %.4g s (c0 = %g m/s): enlarge the tank, damp the waves "
+                "(sphSchemes damping) or end the run earlier if the body's loads matter after it\n",
+                body.name().c_str(), nearest, back, control_.endTime, eos_.c0);
     }
 }
-
-
-
-
 
 template <int D>
 std::vector<Real> Simulation<D>::orientation(const std::string& set) const {
@@ -101,10 +96,10 @@ Vec<D> Simulation<D>::displacement(const std::string& set) const {
 }
 
 // members defined here, for the dimensions Simulation.cpp instantiates the class for
-#define SPH_SIMULATION_BODIES(D)                                                              \
-    template void Simulation<D>::warnOfReflections(const std::array<bool, D>&, bool) const;   \
-    template std::vector<Real> Simulation<D>::orientation(const std::string&) const;          \
-    template Vec<D> Simulation<D>::referencePoint(const std::string&) const;                  \
+#define SPH_SIMULATION_BODIES(D)                                                            \
+    template void Simulation<D>::warnOfReflections(const std::array<bool, D>&, bool) const; \
+    template std::vector<Real> Simulation<D>::orientation(const std::string&) const;        \
+    template Vec<D> Simulation<D>::referencePoint(const std::string&) const;                \
     template Vec<D> Simulation<D>::displacement(const std::string&) const;
 SPH_SIMULATION_BODIES(1)
 SPH_SIMULATION_BODIES(2)

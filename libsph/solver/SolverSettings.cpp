@@ -12,8 +12,8 @@ SchemeSettings SchemeSettings::read(const Case& c) {
     s.hdx = d.scalar("hdx");
     const std::string density = d.word("density");
     s.density = density == "summation" ? SchemeSettings::Density::summation : SchemeSettings::Density::continuity;
-    s.pressureGradient = d.word("pressureGradient") == "squared" ? PressureGradientForm::squared
-                                                                  : PressureGradientForm::symmetric;
+    s.pressureGradient =
+        d.word("pressureGradient") == "squared" ? PressureGradientForm::squared : PressureGradientForm::symmetric;
     const Dictionary viscosity = d.subDict("viscosity");
     using V = SchemeSettings::Viscosity;
     const std::string v = viscosity.word("type");
@@ -43,7 +43,8 @@ SchemeSettings SchemeSettings::read(const Case& c) {
         if (damping.has("rate")) s.dampingRate = damping.scalar("rate");
     }
     s.noSlip = d.subDict("wallBoundary").word("slip") == "noSlip";
-    s.walls = d.subDict("wallBoundary").word("type") == "dynamic" ? SchemeSettings::Walls::dynamic : SchemeSettings::Walls::adami;
+    s.walls = d.subDict("wallBoundary").word("type") == "dynamic" ? SchemeSettings::Walls::dynamic
+                                                                  : SchemeSettings::Walls::adami;
     if (!s.dynamicWalls()) s.wallImpact = d.subDict("wallBoundary").word("impact") == "acoustic";
     s.integrator = d.word("integrator");
     s.arkodeRelativeTolerance = d.subDict("arkode").scalar("relativeTolerance");

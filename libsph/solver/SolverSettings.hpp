@@ -32,9 +32,9 @@ struct SchemeSettings {
     bool shifting = false;  // particle shifting after each step
     ParticleShifting shift;  // its coefficients (inverseWdx set by the solver)
     std::optional<Real> surfaceDivergence;  // absent: 0.75 D
-    bool damping = false;                   // an absorbing layer along the walls
+    bool damping = false;  // an absorbing layer along the walls
     Real dampingWidth = 0;
-    std::optional<Real> dampingRate;        // absent: 9 c0 / width
+    std::optional<Real> dampingRate;  // absent: 9 c0 / width
     bool noSlip = true;
     bool wallImpact = false;  // WallImpact's pressure of a particle closing on a wall (adami)
     enum class Walls { adami, dynamic } walls = Walls::adami;

@@ -71,10 +71,14 @@ int main(int argc, char** argv) {
     std::vector<double> spacings{0.01, 0.005}, threads{1, 2};
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string o = argv[i];
-        if (o == "-steps") steps = std::atoi(argv[i + 1]);
-        else if (o == "-dx") spacings = list(argv[i + 1]);
-        else if (o == "-threads") threads = list(argv[i + 1]);
-        else if (o == "-developTime") developTime = std::atof(argv[i + 1]);
+        if (o == "-steps")
+            steps = std::atoi(argv[i + 1]);
+        else if (o == "-dx")
+            spacings = list(argv[i + 1]);
+        else if (o == "-threads")
+            threads = list(argv[i + 1]);
+        else if (o == "-developTime")
+            developTime = std::atof(argv[i + 1]);
         else {
             std::fprintf(stderr, "usage: damBreakBench [-steps N] [-dx a,b] [-threads 1,2] [-developTime T]\n");
             return 1;

@@ -43,7 +43,8 @@ struct Configuration {
         auto permute = [&](std::vector<Real>& v, int components) {
             std::vector<Real> sorted(v.size());
             for (std::size_t k = 0; k < wallM.size(); ++k)
-                for (int d = 0; d < components; ++d) sorted[k * components + d] = v[wallCells.order()[k] * components + d];
+                for (int d = 0; d < components; ++d)
+                    sorted[k * components + d] = v[wallCells.order()[k] * components + d];
             v.swap(sorted);
         };
         permute(wallX, 2), permute(wallV, 2), permute(wallViscous, 2);
@@ -51,8 +52,8 @@ struct Configuration {
     }
     RatesInput<2> input() {
         RatesInput<2> in = L.input(Vec<2>(0, -9.81));
-        in.solids.push_back({&wallCells.start(), wallX.data(), wallV.data(), wallRho.data(), wallP.data(),
-                             wallM.data(), wallViscous.data(), true});
+        in.solids.push_back({&wallCells.start(), wallX.data(), wallV.data(), wallRho.data(), wallP.data(), wallM.data(),
+                             wallViscous.data(), true});
         in.viscosity = true;
         in.artificial = ArtificialViscosity{0.1, 0.2, 20, L.h};
         in.laminar = LaminarViscosity{1e-3, L.h};
@@ -118,7 +119,6 @@ void allVariants(Configuration& c, std::map<std::string, std::vector<Real>>& out
         out[k + ".shift.fickian"] = shift;
     }
 }
-
 
 //- Every variant's output, named kernel.pass.variant
 inline std::map<std::string, std::vector<Real>> pairTermOutputs() {

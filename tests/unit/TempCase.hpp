@@ -23,9 +23,7 @@ public:
         for (const auto& [name, text] : files) write(name, text);
     }
     ~TempCase() { std::filesystem::remove_all(root_); }
-    void write(const std::string& name, const std::string& text) const {
-        std::ofstream(root_ / name) << text;
-    }
+    void write(const std::string& name, const std::string& text) const { std::ofstream(root_ / name) << text; }
     const std::filesystem::path& root() const { return root_; }
     Case get() const { return Case(root_); }
 

@@ -33,9 +33,9 @@ void generate(const sph::Case& c) {
                   " available. Raise dx (each doubling divides the count by " + std::to_string(1 << D) +
                   ") or make the regions smaller");
     if (large) {
-        std::printf("Estimated: up to %.3g particles, %.3g lattice points to visit, about %s of memory (%s available)\n",
-                    estimate.particles, estimate.latticePoints, sph::formatBytes(need).c_str(),
-                    sph::formatBytes(have).c_str());
+        std::printf(
+            "Estimated: up to %.3g particles, %.3g lattice points to visit, about %s of memory (%s available)\n",
+            estimate.particles, estimate.latticePoints, sph::formatBytes(need).c_str(), sph::formatBytes(have).c_str());
         std::fflush(stdout);
     }
     const auto sets = sph::generateParticles<D>(spec, large);
@@ -55,13 +55,14 @@ void generate(const sph::Case& c) {
         bytes += set.bytes();
     }
     std::printf("    %-16s %-6s %12zu\n\n", "total", "", total);
-    std::printf("Particle state (all fields, %s precision): %.2f MiB\n", sizeof(sph::Real) == sizeof(double) ? "double" : "single",
-                bytes / 1048576.0);
+    std::printf("Particle state (all fields, %s precision): %.2f MiB\n",
+                sizeof(sph::Real) == sizeof(double) ? "double" : "single", bytes / 1048576.0);
 
     const auto times = c.times();
     sph::writeTimeFolder(c, "0", 0.0, sets);
     std::printf("Run id: %s\n", sph::runId().c_str());
-    std::printf("Wrote %s and the .pvd series\n", std::filesystem::absolute(c.timePath("0")).lexically_normal().string().c_str());
+    std::printf("Wrote %s and the .pvd series\n",
+                std::filesystem::absolute(c.timePath("0")).lexically_normal().string().c_str());
     for (const auto& t : times)
         if (t.value > 0) {
             std::printf("Warning: later time folders (from %s on) hold results of earlier particles\n", t.name.c_str());
@@ -85,9 +86,15 @@ int main(int argc, char** argv) {
         }
         const sph::Case c(a.casePath());
         switch (sph::caseDimension(c)) {
-            case 1: generate<1>(c); break;
-            case 2: generate<2>(c); break;
-            default: generate<3>(c); break;
+            case 1:
+                generate<1>(c);
+                break;
+            case 2:
+                generate<2>(c);
+                break;
+            default:
+                generate<3>(c);
+                break;
         }
     });
 }

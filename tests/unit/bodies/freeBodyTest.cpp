@@ -59,9 +59,10 @@ TEST(freeBody, springAndGravityFollowTheClosedForm) {
     // y_eq = anchor - m g / k; x held
     const ParticleSet set = bodySet(Vec<2>(0.1, 1.0));
     const Real m = 2, w = 2 * M_PI, k = m * w * w, g = 9.81;
-    auto body = freeBody("mass: 2, centreOfMass: [0, 1], freeMotion: [y], velocity: [0, 0.5], spring: {stiffness: [0, " +
-                             std::to_string(k) + "], anchor: [0, 1]}, relativeTolerance: 1.0e-10",
-                         set);
+    auto body =
+        freeBody("mass: 2, centreOfMass: [0, 1], freeMotion: [y], velocity: [0, 0.5], spring: {stiffness: [0, " +
+                     std::to_string(k) + "], anchor: [0, 1]}, relativeTolerance: 1.0e-10",
+                 set);
     const Real yEq = 1 - m * g / k;
     const Real dt = 1e-3;
     Vec<2> reference(0.1, 1.0);
@@ -72,10 +73,11 @@ TEST(freeBody, springAndGravityFollowTheClosedForm) {
     const Real t = 1.5;
     const Real y = yEq + (1 - yEq) * std::cos(w * t) + 0.5 / w * std::sin(w * t);
     EXPECT_NEAR(body->centreOfMass().y(), y, 1e-8);
-    EXPECT_NEAR(body->centreOfMass().x(), 0, 1e-15);                // held
+    EXPECT_NEAR(body->centreOfMass().x(), 0, 1e-15);  // held
     EXPECT_NEAR(body->velocity(t).y(), -(1 - yEq) * w * std::sin(w * t) + 0.5 * std::cos(w * t), 1e-7);
     EXPECT_NEAR(body->acceleration(t).y(), -k / m * (y - 1) - g, 1e-6);
-    EXPECT_NEAR((reference - body->centreOfMass() - Vec<2>(0.1, 0)).norm(), 0, 1e-12);  // the reference point moves with it
+    EXPECT_NEAR((reference - body->centreOfMass() - Vec<2>(0.1, 0)).norm(), 0,
+                1e-12);  // the reference point moves with it
 }
 
 TEST(freeBody, forceGivenPerStepConvergesAtFirstOrder) {
@@ -103,8 +105,9 @@ TEST(freeBody, turnsUnderAMomentAboutItsCentreOfMass) {
     // the centre of mass, turns with it, and the solver's move (displacement of the reference
     // point, then the turn about it) is the rigid turn about the centre of mass
     ParticleSet set = bodySet(Vec<2>(1.5, 1.0));
-    auto body = freeBody("mass: 10, centreOfMass: [1, 1], momentOfInertia: 2, freeMotion: [x, y, rotation], velocity: [0, 0]",
-                         set, Vec<2>::Zero());
+    auto body =
+        freeBody("mass: 10, centreOfMass: [1, 1], momentOfInertia: 2, freeMotion: [x, y, rotation], velocity: [0, 0]",
+                 set, Vec<2>::Zero());
     ASSERT_TRUE(body->turns());
     const Real M = 4, I = 2, dt = 1e-3;
     Vec<2> reference(1.5, 1.0), particle(1.5, 1.2);  // a particle of the body, followed as the solver moves it
@@ -134,7 +137,8 @@ TEST(freeBody, turnsUnderAMomentAboutItsCentreOfMass) {
 TEST(freeBody, restartsFromTheStoredStateExactly) {
     // run 200 steps; or 100, store the state in the set's attributes, build a new body from them
     // (its dictionary's initial values then unused) and run 100 more: the same state to the bit
-    const std::string motion = "mass: 2, centreOfMass: [0, 1], freeMotion: [y], velocity: [0, 0.5], spring: {stiffness: [0, 50], anchor: [0, 1]}";
+    const std::string motion =
+        "mass: 2, centreOfMass: [0, 1], freeMotion: [y], velocity: [0, 0.5], spring: {stiffness: [0, 50], anchor: [0, 1]}";
     ParticleSet set = bodySet(Vec<2>(0, 1));
     auto whole = freeBody(motion, set);
     const Real dt = 1e-3;
@@ -163,9 +167,7 @@ TEST(freeBody, refusesWhatItCannotDo) {
     auto message = [&](const std::string& motion, int halved = -1) {
         try {
             freeBody(motion, set, Vec<2>(0, -9.81), halved);
-        } catch (const Error& e) {
-            return std::string(e.what());
-        }
+        } catch (const Error& e) { return std::string(e.what()); }
         return std::string("no error");
     };
     EXPECT_THAT(message("mass: 1, centreOfMass: [0, 0], freeMotion: [y, spin], velocity: [0, 0]"),
@@ -185,9 +187,10 @@ TEST(freeBody3D, turnsUnderAMomentAboutAPrincipalAxis) {
     // mass, moved as the solver moves it, sits at c + R_y(angle) r0
     const Vec<3> c(1, 2, 3), r0(0.3, -0.2, 0.5);
     const ParticleSet set = bodySet3(c + Vec<3>(0.1, 0, 0));
-    auto body = freeBody3("mass: 10, centreOfMass: [1, 2, 3], momentOfInertia: [2, 3, 4], freeMotion: [x, y, z, rotation], "
-                          "velocity: [0, 0, 0], relativeTolerance: 1.0e-10",
-                          set);
+    auto body = freeBody3(
+        "mass: 10, centreOfMass: [1, 2, 3], momentOfInertia: [2, 3, 4], freeMotion: [x, y, z, rotation], "
+        "velocity: [0, 0, 0], relativeTolerance: 1.0e-10",
+        set);
     ASSERT_TRUE(body->turns());
     const Real M = 1.5, I = 3, dt = 1e-3;
     FollowedPoint p{c + Vec<3>(0.1, 0, 0), c + r0};
@@ -215,10 +218,11 @@ TEST(freeBody3D, torqueFreeBodyKeepsItsAngularMomentumAndEnergy) {
     // angular momentum I_w omega (fixed axes) and the energy omega . I_w omega / 2, while omega
     // itself wanders (the check would pass trivially for a body spinning steadily)
     const ParticleSet set = bodySet3(Vec<3>(0, 0, 0));
-    auto body = freeBody3("mass: 1, centreOfMass: [0, 0, 0], momentOfInertia: [2, 2.5, 1.5, 0.3, -0.2, 0.1], "
-                          "freeMotion: [rotation], velocity: [0, 0, 0], angularVelocity: [200, 300, -150], "
-                          "relativeTolerance: 1.0e-10",
-                          set);
+    auto body = freeBody3(
+        "mass: 1, centreOfMass: [0, 0, 0], momentOfInertia: [2, 2.5, 1.5, 0.3, -0.2, 0.1], "
+        "freeMotion: [rotation], velocity: [0, 0, 0], angularVelocity: [200, 300, -150], "
+        "relativeTolerance: 1.0e-10",
+        set);
     Eigen::Matrix<Real, 3, 3> I;
     I << 2, 0.3, 0.1, 0.3, 2.5, -0.2, 0.1, -0.2, 1.5;
     auto momentum = [&](const FreeBody<3>& b) {
@@ -245,10 +249,11 @@ TEST(freeBody3D, symmetricTopPrecessesAtTheClosedFormRate) {
     // Lifshitz, Mechanics, section 33); e_z(t) = R(L, |L| t / I_xx) e_z
     const ParticleSet set = bodySet3(Vec<3>(0, 0, 0));
     const Real degree = M_PI / 180;
-    auto body = freeBody3("mass: 1, centreOfMass: [0, 0, 0], momentOfInertia: [1, 1, 2], freeMotion: [rotation], "
-                          "velocity: [0, 0, 0], angularVelocity: [" + std::to_string(1 / degree) + ", 0, " +
-                              std::to_string(4 / degree) + "], relativeTolerance: 1.0e-10",
-                          set);
+    auto body = freeBody3(
+        "mass: 1, centreOfMass: [0, 0, 0], momentOfInertia: [1, 1, 2], freeMotion: [rotation], "
+        "velocity: [0, 0, 0], angularVelocity: [" +
+            std::to_string(1 / degree) + ", 0, " + std::to_string(4 / degree) + "], relativeTolerance: 1.0e-10",
+        set);
     const Vec<3> L(1, 0, 8);
     const Real dt = 2e-3, T = 3;
     const int steps = static_cast<int>(std::lround(T / dt));
@@ -260,8 +265,9 @@ TEST(freeBody3D, symmetricTopPrecessesAtTheClosedFormRate) {
 }
 
 TEST(freeBody3D, restartsFromTheStoredStateExactly) {
-    const std::string motion = "mass: 2, centreOfMass: [0, 0, 1], momentOfInertia: [1, 2, 3], freeMotion: [x, z, rotation], "
-                               "velocity: [0.5, 0, 0], angularVelocity: [30, -60, 90]";
+    const std::string motion =
+        "mass: 2, centreOfMass: [0, 0, 1], momentOfInertia: [1, 2, 3], freeMotion: [x, z, rotation], "
+        "velocity: [0.5, 0, 0], angularVelocity: [30, -60, 90]";
     ParticleSet set = bodySet3(Vec<3>(0.2, 0.1, 1));
     auto loads = [](FreeBody<3>& b, int n) {
         b.setFluidLoads(Vec<3>(std::sin(n * 1e-3), 0, 1), AxialVector<3>(0.1, std::cos(n * 1e-3), 0));
@@ -271,7 +277,8 @@ TEST(freeBody3D, restartsFromTheStoredStateExactly) {
     FollowedPoint p{Vec<3>(0.2, 0.1, 1), Vec<3>(0.2, 0.1, 1)};
     for (int n = 0; n < 200; ++n) loads(*whole, n), whole->advance(n * dt, (n + 1) * dt);
     auto first = freeBody3(motion, set);
-    for (int n = 0; n < 100; ++n) loads(*first, n), first->advance(n * dt, (n + 1) * dt), p.move(*first, n * dt, (n + 1) * dt);
+    for (int n = 0; n < 100; ++n)
+        loads(*first, n), first->advance(n * dt, (n + 1) * dt), p.move(*first, n * dt, (n + 1) * dt);
     first->storeState(set);
     set.attributes()["referencePoint"] = {p.reference.x(), p.reference.y(), p.reference.z()};
     auto second = freeBody3(motion, set);
@@ -290,8 +297,9 @@ TEST(freeBody3D, pitchesAboutOneFixedAxis) {
     // (2 I_yy) (the bearings take the rest); where a symmetry plane y = const halves the
     // body, the half's moment about y counts twice
     const ParticleSet set = bodySet3(Vec<3>(0.5, 0, 0));
-    const std::string motion = "mass: 10, centreOfMass: [0, 0, 0], momentOfInertia: [2, 3, 4, 0.2, -0.3, 0.1], "
-                               "freeMotion: [x, z, rotationY], velocity: [0, 0, 0], relativeTolerance: 1.0e-10";
+    const std::string motion =
+        "mass: 10, centreOfMass: [0, 0, 0], momentOfInertia: [2, 3, 4, 0.2, -0.3, 0.1], "
+        "freeMotion: [x, z, rotationY], velocity: [0, 0, 0], relativeTolerance: 1.0e-10";
     for (const int halved : {-1, 1}) {
         auto body = freeBody3(motion, set, halved);
         const Real My = 1.5, Iyy = 3, dt = 1e-3, t = 0.6;
@@ -300,7 +308,8 @@ TEST(freeBody3D, pitchesAboutOneFixedAxis) {
             body->advance(n * dt, (n + 1) * dt);
         }
         const Real whole = halved < 0 ? My : 2 * My;
-        const Rotation<3> expected = Eigen::AngleAxis<Real>(whole * t * t / (2 * Iyy), Vec<3>::UnitY()).toRotationMatrix();
+        const Rotation<3> expected =
+            Eigen::AngleAxis<Real>(whole * t * t / (2 * Iyy), Vec<3>::UnitY()).toRotationMatrix();
         EXPECT_NEAR((body->orientation() - expected).norm(), 0, 1e-9) << "halved " << halved;
         EXPECT_NEAR((body->angularVelocity(t) - AxialVector<3>(0, whole / Iyy * t, 0)).norm(), 0, 1e-9);
     }
@@ -311,33 +320,36 @@ TEST(freeBody3D, refusesWhatItCannotDo) {
     auto message = [&](const std::string& motion) {
         try {
             freeBody3("mass: 1, centreOfMass: [0, 0, 0], velocity: [0, 0, 0], " + motion, set);
-        } catch (const Error& e) {
-            return std::string(e.what());
-        }
+        } catch (const Error& e) { return std::string(e.what()); }
         return std::string("no error");
     };
     EXPECT_THAT(message("freeMotion: [rotation], momentOfInertia: 2"), testing::HasSubstr("inertia tensor in 3D"));
     EXPECT_THAT(message("freeMotion: [rotation], momentOfInertia: [1, 2]"), testing::HasSubstr("expected 3 values"));
-    EXPECT_THAT(message("freeMotion: [rotation], momentOfInertia: [1, 1, 3]"), testing::HasSubstr("not the inertia tensor of a rigid body"));
-    EXPECT_THAT(message("freeMotion: [rotation], momentOfInertia: [1, 1, 1, 2, 0, 0]"), testing::HasSubstr("not the inertia tensor"));
+    EXPECT_THAT(message("freeMotion: [rotation], momentOfInertia: [1, 1, 3]"),
+                testing::HasSubstr("not the inertia tensor of a rigid body"));
+    EXPECT_THAT(message("freeMotion: [rotation], momentOfInertia: [1, 1, 1, 2, 0, 0]"),
+                testing::HasSubstr("not the inertia tensor"));
     EXPECT_THAT(message("freeMotion: [rotation], momentOfInertia: [1, 1, 1], angularVelocity: 5"),
                 testing::HasSubstr("expected a vector [x, y, z] in 3D"));
     EXPECT_THAT(message("freeMotion: [z], angularVelocity: [0, 0, 5]"), testing::HasSubstr("held from turning"));
     EXPECT_EQ(message("freeMotion: [rotation], momentOfInertia: [1, 2, 3], angularVelocity: [0, 0, 5]"), "no error");
-    EXPECT_THAT(message("freeMotion: [rotationX, rotationY], momentOfInertia: [1, 2, 3]"), testing::HasSubstr("one fixed axis"));
-    EXPECT_THAT(message("freeMotion: [rotation, rotationZ], momentOfInertia: [1, 2, 3]"), testing::HasSubstr("exclude each other"));
+    EXPECT_THAT(message("freeMotion: [rotationX, rotationY], momentOfInertia: [1, 2, 3]"),
+                testing::HasSubstr("one fixed axis"));
+    EXPECT_THAT(message("freeMotion: [rotation, rotationZ], momentOfInertia: [1, 2, 3]"),
+                testing::HasSubstr("exclude each other"));
     EXPECT_THAT(message("freeMotion: [rotationZ], momentOfInertia: [1, 2, 3], angularVelocity: [1, 0, 5]"),
                 testing::HasSubstr("turns about z only"));
-    EXPECT_THAT(message("freeMotion: [x, rotationW], momentOfInertia: [1, 2, 3]"), testing::HasSubstr("rotationX, rotationY"));
+    EXPECT_THAT(message("freeMotion: [x, rotationW], momentOfInertia: [1, 2, 3]"),
+                testing::HasSubstr("rotationX, rotationY"));
     const auto halved = [&](const std::string& motion) {
         try {
             freeBody3("mass: 1, centreOfMass: [0, 0, 0], velocity: [0, 0, 0], " + motion, set, 1);
-        } catch (const Error& e) {
-            return std::string(e.what());
-        }
+        } catch (const Error& e) { return std::string(e.what()); }
         return std::string("no error");
     };
-    EXPECT_THAT(halved("freeMotion: [rotationX], momentOfInertia: [1, 2, 3]"), testing::HasSubstr("only about the plane's normal"));
-    EXPECT_THAT(halved("freeMotion: [rotation], momentOfInertia: [1, 2, 3]"), testing::HasSubstr("only about the plane's normal"));
+    EXPECT_THAT(halved("freeMotion: [rotationX], momentOfInertia: [1, 2, 3]"),
+                testing::HasSubstr("only about the plane's normal"));
+    EXPECT_THAT(halved("freeMotion: [rotation], momentOfInertia: [1, 2, 3]"),
+                testing::HasSubstr("only about the plane's normal"));
     EXPECT_EQ(halved("freeMotion: [x, z, rotationY], momentOfInertia: [1, 2, 3]"), "no error");
 }

@@ -31,8 +31,8 @@ TEST(adamiWall, extrapolatesTheHydrostaticPressure) {
     eos.c0 = 20;
     const FluidArrays<2> fluid = L.input().fluid;
     auto extrapolate = [&](Real wallAcceleration) {
-        SolidArrays<2> wall{sorted.data(), wallVelocity.data(), rho.data(), p.data(), viscous.data(), n,
-                            Vec<2>(0, wallAcceleration)};
+        SolidArrays<2> wall{
+            sorted.data(), wallVelocity.data(), rho.data(), p.data(), viscous.data(), n, Vec<2>(0, wallAcceleration)};
         extrapolateWallPressure<2, CubicSpline>(L.grid, L.cells.start(), fluid, wallCells.cellOfParticle(), wall,
                                                 Vec<2>(0, -g), L.h, eos);
         return p;

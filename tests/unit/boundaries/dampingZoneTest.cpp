@@ -17,14 +17,14 @@ TEST(dampingZone, weightRisesToTheDampedWallsOnly) {
     z.lowDamped = {false, true};  // x = 0 a symmetry plane, y = 0 the bottom
     z.highDamped = {true, false};  // x = 2 a wall, y = 1 the free surface
     z.width = 0.2;
-    EXPECT_EQ(z.weight(Vec<2>(1, 0.5)), 0);           // interior
-    EXPECT_EQ(z.weight(Vec<2>(0.01, 0.5)), 0);        // beside the symmetry plane
-    EXPECT_EQ(z.weight(Vec<2>(1, 0.99)), 0);          // below the free surface
-    EXPECT_DOUBLE_EQ(z.weight(Vec<2>(1, 0)), 1);      // on the bottom
+    EXPECT_EQ(z.weight(Vec<2>(1, 0.5)), 0);  // interior
+    EXPECT_EQ(z.weight(Vec<2>(0.01, 0.5)), 0);  // beside the symmetry plane
+    EXPECT_EQ(z.weight(Vec<2>(1, 0.99)), 0);  // below the free surface
+    EXPECT_DOUBLE_EQ(z.weight(Vec<2>(1, 0)), 1);  // on the bottom
     EXPECT_NEAR(z.weight(Vec<2>(1, 0.05)), 0.5625, 1e-12);  // (1 - 0.25)^2
     EXPECT_NEAR(z.weight(Vec<2>(1.9, 0.5)), 0.25, 1e-12);  // (1 - 0.5)^2 from x = 2
     EXPECT_NEAR(z.weight(Vec<2>(1.95, 0.1)), 0.5625, 1e-12);  // the nearer wall counts
-    EXPECT_EQ(z.weight(Vec<2>(1, 0.2)), 0);           // the inner edge
+    EXPECT_EQ(z.weight(Vec<2>(1, 0.2)), 0);  // the inner edge
 }
 
 TEST(dampingZone, aStepDecaysVelocityAndDensityDepartureExactly) {

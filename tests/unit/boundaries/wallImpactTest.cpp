@@ -33,11 +33,12 @@ struct FlatWall {
         for (std::size_t k = 0; k < n; ++k) normal.insert(normal.end(), {0, 1});
     }
     SolidNeighbours<2> neighbours() const {
-        return {&cells.start(), x.data(), v.data(), rho.data(), p.data(), m.data(), viscous.data(), false, normal.data()};
+        return {&cells.start(), x.data(),       v.data(), rho.data(),   p.data(),
+                m.data(),       viscous.data(), false,    normal.data()};
     }
     SolidArrays<2> arrays() {
-        return SolidArrays<2>{x.data(), v.data(), rho.data(), p.data(), viscous.data(), x.size() / 2, Vec<2>::Zero(),
-                              nullptr, normal.data()};
+        return SolidArrays<2>{x.data(),     v.data(),       rho.data(), p.data(),     viscous.data(),
+                              x.size() / 2, Vec<2>::Zero(), nullptr,    normal.data()};
     }
 };
 

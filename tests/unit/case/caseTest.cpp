@@ -57,7 +57,5 @@ TEST(caseDirectory, argumentsAndLatestTime) {
     try {
         strict.parse(static_cast<int>(bad.size()), bad.data());
         FAIL();
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("unknown option '-lastTime'"), std::string::npos);
-    }
+    } catch (const Error& e) { EXPECT_NE(std::string(e.what()).find("unknown option '-lastTime'"), std::string::npos); }
 }

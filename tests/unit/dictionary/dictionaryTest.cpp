@@ -14,9 +14,7 @@ namespace {
 std::string errorOf(const std::string& text, const std::string& schema = "sphGenerateDict") {
     try {
         Dictionary::parse(text, schema, "case/system/" + schema);
-    } catch (const sph::Error& e) {
-        return e.what();
-    }
+    } catch (const sph::Error& e) { return e.what(); }
     return "no error";
 }
 
@@ -71,7 +69,8 @@ TEST(dictionary, missingRequiredKeySaysWhatIsExpected) {
 }
 
 TEST(dictionary, valueOutOfRange) {
-    EXPECT_THAT(errorOf("dx: -0.1\n" + fluid), HasSubstr(":1: 'dx': value -0.1 is out of range: expected a value in (0, inf) m"));
+    EXPECT_THAT(errorOf("dx: -0.1\n" + fluid),
+                HasSubstr(":1: 'dx': value -0.1 is out of range: expected a value in (0, inf) m"));
     EXPECT_THAT(errorOf("dx: 0.1\ndimension: 4\n" + fluid), HasSubstr("'dimension': value 4 is out of range"));
     EXPECT_THAT(errorOf("dx: 0.1\nfluid:\n  - shape: {type: wedge, keel: [0, 0], breadth: 1, deadrise: 90}\n"),
                 HasSubstr("'fluid[0].shape.deadrise': value 90 is out of range: expected a value in (0, 90) deg"));
@@ -85,7 +84,8 @@ TEST(dictionary, wrongTypeAndUnknownChoice) {
     EXPECT_THAT(errorOf("dx: 0.1\nfluid:\n  - shape: {type: bx, min: [0, 0], max: [1, 1]}\n"),
                 HasSubstr("'fluid[0].shape.type': unknown choice 'bx'; did you mean 'box'?"));
     EXPECT_THAT(errorOf("dx: 0.1\nfluid: {a: 1}\n"), HasSubstr("'fluid': expected a list"));
-    EXPECT_THAT(errorOf("kernel: cubicSpline\nhdx: [1]\n", "sphSchemes"), HasSubstr("'hdx': expected a number, found a list"));
+    EXPECT_THAT(errorOf("kernel: cubicSpline\nhdx: [1]\n", "sphSchemes"),
+                HasSubstr("'hdx': expected a number, found a list"));
     EXPECT_THAT(errorOf("- a\n- b\n"), HasSubstr("expected a dictionary of 'key: value' entries"));
 }
 

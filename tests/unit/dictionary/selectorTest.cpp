@@ -75,7 +75,8 @@ const ShapeSelector::Add<Square> square("squareShape");
 
 TEST(selector, makesTheNamedTypeAndRefusesAnUnknownNameWithTheClosestAndTheRegisteredOnes) {
     auto entry = [](const std::string& name) {
-        return Dictionary::parse("bodies:\n  - name: " + name + "\n    motion: {type: fixed}\n", "bodies", "constant/bodies")
+        return Dictionary::parse("bodies:\n  - name: " + name + "\n    motion: {type: fixed}\n", "bodies",
+                                 "constant/bodies")
             .list("bodies")[0];
     };
     EXPECT_NE(dynamic_cast<Square*>(ShapeSelector::New(entry("squareShape"), "name", 1).get()), nullptr);

@@ -24,9 +24,7 @@ std::vector<ParticleSet> generate(const TempCase& c) {
 std::string errorOf(const TempCase& c) {
     try {
         generate(c);
-    } catch (const Error& e) {
-        return e.what();
-    }
+    } catch (const Error& e) { return e.what(); }
     return "no error";
 }
 
@@ -60,20 +58,23 @@ TEST(generator, boxFillHasLatticeCountAndExactMass) {
 }
 
 TEST(generator, staggeredLatticeKeepsParticleDensity) {
-    const TempCase c(case2D("dx: 0.05\nlattice: staggered\nfluid:\n  - shape: {type: box, min: [0, 0], max: [1, 1]}\n", "[0, 0]"));
+    const TempCase c(
+        case2D("dx: 0.05\nlattice: staggered\nfluid:\n  - shape: {type: box, min: [0, 0], max: [1, 1]}\n", "[0, 0]"));
     const auto n = generate(c)[0].size();
     EXPECT_NEAR(static_cast<double>(n), 400.0, 20.0);  // one row edge of particles either way
     EXPECT_NE(n, 400u);
 }
 
 TEST(generator, threeDimensionalAndOneDimensionalBoxes) {
-    TempCase c3({{"system/sphGenerateDict", "dimension: 3\ndx: 0.1\nfluid:\n  - shape: {type: box, min: [0, 0, 0], max: [1, 0.5, 0.3]}\n"},
+    TempCase c3({{"system/sphGenerateDict",
+                  "dimension: 3\ndx: 0.1\nfluid:\n  - shape: {type: box, min: [0, 0, 0], max: [1, 0.5, 0.3]}\n"},
                  {"system/sphSchemes", ""},
                  {"constant/fluidProperties", "rho0: 1000\nc0: 10\ngravity: [0, 0, 0]\n"}});
     const auto s3 = generate<3>(c3);
     EXPECT_EQ(s3[0].size(), 150u);
     EXPECT_NEAR(totalMass(s3[0]), 1000.0 * 0.15, 1e-12 * 150);
-    TempCase c1({{"system/sphGenerateDict", "dimension: 1\ndx: 0.01\nfluid:\n  - shape: {type: box, min: [-0.5], max: [0.5]}\n"},
+    TempCase c1({{"system/sphGenerateDict",
+                  "dimension: 1\ndx: 0.01\nfluid:\n  - shape: {type: box, min: [-0.5], max: [0.5]}\n"},
                  {"system/sphSchemes", ""},
                  {"constant/fluidProperties", "rho0: 1\nc0: 1\ngravity: [0]\n"}});
     EXPECT_EQ(generate<1>(c1)[0].size(), 100u);
@@ -81,12 +82,13 @@ TEST(generator, threeDimensionalAndOneDimensionalBoxes) {
 
 TEST(generator, curvedRegionMassWithinLatticeTolerance) {
     // circle of radius 0.5 at R/dx = 25, wedge of breadth 1 at 30 degrees, polygon with a hole cut
-    const TempCase c(case2D("dx: 0.02\nfluid:\n"
-                            "  - shape: {type: circle, centre: [0, 0], radius: 0.5}\n"
-                            "  - shape: {type: wedge, keel: [3, 0], breadth: 1, deadrise: 30}\n"
-                            "  - shape: {type: box, min: [5, 0], max: [6, 1]}\n"
-                            "    subtract: [{type: circle, centre: [5.5, 0.5], radius: 0.25}]\n",
-                            "[0, 0]"));
+    const TempCase c(
+        case2D("dx: 0.02\nfluid:\n"
+               "  - shape: {type: circle, centre: [0, 0], radius: 0.5}\n"
+               "  - shape: {type: wedge, keel: [3, 0], breadth: 1, deadrise: 30}\n"
+               "  - shape: {type: box, min: [5, 0], max: [6, 1]}\n"
+               "    subtract: [{type: circle, centre: [5.5, 0.5], radius: 0.25}]\n",
+               "[0, 0]"));
     const auto sets = generate(c);
     const auto& fluid = sets[0];
     const double area = M_PI * 0.25 + 0.25 * std::tan(M_PI / 6) + (1 - M_PI * 0.0625);
@@ -128,10 +130,11 @@ TEST(generator, wallLayersFillTheKernelSupport) {
 }
 
 TEST(generator, curvedTankWallsAndCylinderBody) {
-    const TempCase c(case2D("dx: 0.02\ntank:\n  shape: {type: circle, centre: [0, 0], radius: 1}\n  openTop: false\n"
-                            "fluid:\n  - shape: {type: circle, centre: [0, 0], radius: 1}\n"
-                            "bodies:\n  - name: cylinder\n    shape: {type: circle, centre: [0, 0.5], radius: 0.2}\n",
-                            "[0, 0]"));
+    const TempCase c(
+        case2D("dx: 0.02\ntank:\n  shape: {type: circle, centre: [0, 0], radius: 1}\n  openTop: false\n"
+               "fluid:\n  - shape: {type: circle, centre: [0, 0], radius: 1}\n"
+               "bodies:\n  - name: cylinder\n    shape: {type: circle, centre: [0, 0.5], radius: 0.2}\n",
+               "[0, 0]"));
     const auto sets = generate(c);
     const ParticleSet& walls = set(sets, "walls");
     const ParticleSet& body = set(sets, "cylinder");
@@ -154,7 +157,8 @@ TEST(generator, curvedTankWallsAndCylinderBody) {
     EXPECT_NEAR(ref[1], 0.5, 1e-12);
     // the fluid leaves the body out
     const ParticleSet& fluid = set(sets, "fluid");
-    for (std::size_t i = 0; i < fluid.size(); ++i) EXPECT_GT((fluid.vec<2>("position", i) - Vec<2>(0, 0.5)).norm(), 0.2);
+    for (std::size_t i = 0; i < fluid.size(); ++i)
+        EXPECT_GT((fluid.vec<2>("position", i) - Vec<2>(0, 0.5)).norm(), 0.2);
 }
 
 TEST(generator, hydrostaticInitialState) {
@@ -173,32 +177,38 @@ TEST(generator, hydrostaticInitialState) {
     const ParticleSet& walls = set(sets, "walls");
     for (std::size_t i = 0; i < walls.size(); ++i) {
         const Vec<2> p = walls.vec<2>("position", i);
-        if (p.x() > 0.5 && p.x() < 3.5 && p.y() < 0) EXPECT_NEAR(walls.field("pressure").values[i], 1000 * 9.81 * (1 - p.y()), 1e-6);
+        if (p.x() > 0.5 && p.x() < 3.5 && p.y() < 0)
+            EXPECT_NEAR(walls.field("pressure").values[i], 1000 * 9.81 * (1 - p.y()), 1e-6);
         if (p.y() > 1.2) EXPECT_EQ(walls.field("pressure").values[i], 0.0);
     }
 }
 
 TEST(generator, symmetryPlaneKeepsThePositiveHalf) {
-    const TempCase c(case2D("dx: 0.02\ntank:\n  shape: {type: box, min: [-1, 0], max: [1, 1]}\n"
-                            "fluid:\n  - shape: {type: box, min: [-1, 0], max: [1, 0.5]}\n"
-                            "bodies:\n  - name: wedge\n    shape: {type: wedge, keel: [0, 0.5], breadth: 0.4, deadrise: 30}\n"
-                            "    particles: lattice\n"
-                            "symmetryPlane: {axis: x, position: 0}\n", "[0, 0]"));
+    const TempCase c(
+        case2D("dx: 0.02\ntank:\n  shape: {type: box, min: [-1, 0], max: [1, 1]}\n"
+               "fluid:\n  - shape: {type: box, min: [-1, 0], max: [1, 0.5]}\n"
+               "bodies:\n  - name: wedge\n    shape: {type: wedge, keel: [0, 0.5], breadth: 0.4, deadrise: 30}\n"
+               "    particles: lattice\n"
+               "symmetryPlane: {axis: x, position: 0}\n",
+               "[0, 0]"));
     const auto sets = generate(c);
     EXPECT_EQ(set(sets, "fluid").size(), 50u * 25u);
     for (const auto& s : sets)
         for (std::size_t i = 0; i < s.size(); ++i) EXPECT_GT(s.vec<2>("position", i).x(), 0.0) << s.name();
     double minX = 1;
-    for (std::size_t i = 0; i < set(sets, "wedge").size(); ++i) minX = std::min(minX, set(sets, "wedge").vec<2>("position", i).x());
+    for (std::size_t i = 0; i < set(sets, "wedge").size(); ++i)
+        minX = std::min(minX, set(sets, "wedge").vec<2>("position", i).x());
     EXPECT_NEAR(minX, 0.01, 1e-12);  // half a spacing from the plane
 }
 
 // Conforming body layers: rows at (k + 1/2) dx inside the surface, spaced about dx along it
 TEST(generator, conformingWedgeLayersFollowTheSurface) {
-    const TempCase c(case2D("dx: 0.02\ntank:\n  shape: {type: box, min: [-1, 0], max: [1, 1]}\n"
-                            "fluid:\n  - shape: {type: box, min: [-1, 0], max: [1, 0.5]}\n"
-                            "bodies:\n  - name: wedge\n    shape: {type: wedge, keel: [0, 0.5], breadth: 0.4, deadrise: 30}\n"
-                            "symmetryPlane: {axis: x, position: 0}\n", "[0, 0]"));
+    const TempCase c(
+        case2D("dx: 0.02\ntank:\n  shape: {type: box, min: [-1, 0], max: [1, 1]}\n"
+               "fluid:\n  - shape: {type: box, min: [-1, 0], max: [1, 0.5]}\n"
+               "bodies:\n  - name: wedge\n    shape: {type: wedge, keel: [0, 0.5], breadth: 0.4, deadrise: 30}\n"
+               "symmetryPlane: {axis: x, position: 0}\n",
+               "[0, 0]"));
     const auto sets = generate(c);
     const ParticleSet& wedge = set(sets, "wedge");
     const Polygon shape(wedgeVertices(Vec<2>(0, 0.5), 0.4, 30));
@@ -232,15 +242,19 @@ TEST(generator, conformingWedgeLayersFollowTheSurface) {
 
 TEST(generator, conformingBoxLayersAreTheLatticeOnes) {
     auto positions = [](const std::string& particles) {
-        const TempCase c(case2D("dx: 0.05\ntank:\n  shape: {type: box, min: [0, 0], max: [2, 1]}\n"
-                                "fluid:\n  - shape: {type: box, min: [0, 0], max: [2, 0.9]}\n"
-                                "bodies:\n  - name: block\n    shape: {type: box, min: [0.8, 0.3], max: [1.2, 0.5]}\n"
-                                "    particles: " + particles + "\n", "[0, -9.81]"));
+        const TempCase c(
+            case2D("dx: 0.05\ntank:\n  shape: {type: box, min: [0, 0], max: [2, 1]}\n"
+                   "fluid:\n  - shape: {type: box, min: [0, 0], max: [2, 0.9]}\n"
+                   "bodies:\n  - name: block\n    shape: {type: box, min: [0.8, 0.3], max: [1.2, 0.5]}\n"
+                   "    particles: " +
+                       particles + "\n",
+                   "[0, -9.81]"));
         const auto sets = generate(c);
         const ParticleSet& block = set(sets, "block");
         std::vector<std::pair<long, long>> cells;
         for (std::size_t i = 0; i < block.size(); ++i)
-            cells.emplace_back(std::lround(block.vec<2>("position", i).x() / 0.025), std::lround(block.vec<2>("position", i).y() / 0.025));
+            cells.emplace_back(std::lround(block.vec<2>("position", i).x() / 0.025),
+                               std::lround(block.vec<2>("position", i).y() / 0.025));
         std::sort(cells.begin(), cells.end());
         return cells;
     };
@@ -248,10 +262,11 @@ TEST(generator, conformingBoxLayersAreTheLatticeOnes) {
 }
 
 TEST(generator, conformingCircleRings) {
-    const TempCase c(case2D("dx: 0.01\ntank:\n  shape: {type: box, min: [0, 0], max: [1, 1]}\n"
-                            "fluid:\n  - shape: {type: box, min: [0, 0], max: [1, 0.5]}\n"
-                            "bodies:\n  - name: cylinder\n    shape: {type: circle, centre: [0.5, 0.75], radius: 0.2}\n",
-                            "[0, 0]"));
+    const TempCase c(
+        case2D("dx: 0.01\ntank:\n  shape: {type: box, min: [0, 0], max: [1, 1]}\n"
+               "fluid:\n  - shape: {type: box, min: [0, 0], max: [1, 0.5]}\n"
+               "bodies:\n  - name: cylinder\n    shape: {type: circle, centre: [0.5, 0.75], radius: 0.2}\n",
+               "[0, 0]"));
     const auto sets = generate(c);
     const ParticleSet& cylinder = set(sets, "cylinder");
     std::size_t expected = 0;
@@ -264,44 +279,52 @@ TEST(generator, conformingCircleRings) {
 }
 
 TEST(generator, fluidOutsideTheTankIsAnError) {
-    const TempCase c(case2D("dx: 0.1\n" + tank4x4 + "fluid:\n  - name: column\n    shape: {type: box, min: [3, 0], max: [5, 1]}\n"));
+    const TempCase c(
+        case2D("dx: 0.1\n" + tank4x4 + "fluid:\n  - name: column\n    shape: {type: box, min: [3, 0], max: [5, 1]}\n"));
     const std::string e = errorOf(c);
     EXPECT_THAT(e, HasSubstr("sphGenerateDict:5: 'fluid[0]': fluid region 'column' reaches outside the tank"));
 }
 
 TEST(generator, overlappingBodiesAreAnError) {
-    const TempCase c(case2D("dx: 0.02\n" + tank4x4 + "fluid:\n  - shape: {type: box, min: [0, 0], max: [4, 1]}\n"
+    const TempCase c(case2D("dx: 0.02\n" + tank4x4 +
+                            "fluid:\n  - shape: {type: box, min: [0, 0], max: [4, 1]}\n"
                             "bodies:\n  - name: a\n    shape: {type: circle, centre: [1, 2], radius: 0.3}\n"
                             "  - name: b\n    shape: {type: box, min: [1.2, 1.9], max: [2, 2.5]}\n"));
     EXPECT_THAT(errorOf(c), HasSubstr("'bodies[1]': body 'b' overlaps body 'a'"));
 }
 
 TEST(generator, bodyInTheWallIsAnError) {
-    const TempCase c(case2D("dx: 0.02\n" + tank4x4 + "fluid:\n  - shape: {type: box, min: [0, 0], max: [4, 1]}\n"
+    const TempCase c(case2D("dx: 0.02\n" + tank4x4 +
+                            "fluid:\n  - shape: {type: box, min: [0, 0], max: [4, 1]}\n"
                             "bodies:\n  - name: keel\n    shape: {type: circle, centre: [2, 0], radius: 0.3}\n"));
     EXPECT_THAT(errorOf(c), HasSubstr("'bodies[0]': body 'keel' reaches into the tank wall"));
 }
 
 TEST(generator, featureSmallerThanTwoSpacingsIsAnError) {
-    const TempCase c(case2D("dx: 0.1\n" + tank4x4 + "fluid:\n  - shape: {type: box, min: [0, 0], max: [4, 1]}\n"
+    const TempCase c(case2D("dx: 0.1\n" + tank4x4 +
+                            "fluid:\n  - shape: {type: box, min: [0, 0], max: [4, 1]}\n"
                             "bodies:\n  - name: rod\n    shape: {type: circle, centre: [2, 2], radius: 0.05}\n"));
     EXPECT_THAT(errorOf(c), HasSubstr("'bodies[0].shape': the circle is 0.1"));
     EXPECT_THAT(errorOf(c), HasSubstr("less than 2 dx = 0.2"));
 }
 
 TEST(generator, emptyRegionAndDuplicateBodyAreErrors) {
-    const TempCase empty(case2D("dx: 0.1\nfluid:\n  - shape: {type: box, min: [0, 0], max: [1, 1]}\n"
-                                "  - name: again\n    shape: {type: box, min: [0, 0], max: [0.5, 0.5]}\n"));
+    const TempCase empty(
+        case2D("dx: 0.1\nfluid:\n  - shape: {type: box, min: [0, 0], max: [1, 1]}\n"
+               "  - name: again\n    shape: {type: box, min: [0, 0], max: [0.5, 0.5]}\n"));
     EXPECT_THAT(errorOf(empty), HasSubstr("'fluid[1]': fluid region 'again' holds no particles"));
-    const TempCase twice(case2D("dx: 0.05\nfluid:\n  - shape: {type: box, min: [0, 0], max: [1, 1]}\n"
-                                "bodies:\n  - {name: a, shape: {type: circle, centre: [3, 3], radius: 0.3}}\n"
-                                "  - {name: a, shape: {type: circle, centre: [5, 3], radius: 0.3}}\n"));
+    const TempCase twice(
+        case2D("dx: 0.05\nfluid:\n  - shape: {type: box, min: [0, 0], max: [1, 1]}\n"
+               "bodies:\n  - {name: a, shape: {type: circle, centre: [3, 3], radius: 0.3}}\n"
+               "  - {name: a, shape: {type: circle, centre: [5, 3], radius: 0.3}}\n"));
     EXPECT_THAT(errorOf(twice), HasSubstr("'bodies[1].name': a body named 'a' is already defined"));
 }
 
 TEST(generator, periodicAxisHasNoWallsAcrossIt) {
-    const TempCase c(case2D("dx: 0.1\ntank:\n  shape: {type: box, min: [0, 0], max: [2, 1]}\n  openTop: false\n"
-                            "periodic: [x]\nfluid:\n  - shape: {type: box, min: [0, 0], max: [2, 1]}\n", "[0, 0]"));
+    const TempCase c(
+        case2D("dx: 0.1\ntank:\n  shape: {type: box, min: [0, 0], max: [2, 1]}\n  openTop: false\n"
+               "periodic: [x]\nfluid:\n  - shape: {type: box, min: [0, 0], max: [2, 1]}\n",
+               "[0, 0]"));
     const auto sets = generate(c);
     const ParticleSet& walls = set(sets, "walls");
     EXPECT_EQ(walls.size(), 2u * 3u * 20u);  // three layers below and above, none left or right
@@ -311,7 +334,9 @@ TEST(generator, periodicAxisHasNoWallsAcrossIt) {
     }
     EXPECT_EQ(set(sets, "fluid").attributes().at("periodicAxes"), std::vector<Real>{0});
     EXPECT_EQ(set(sets, "fluid").attributes().at("periodMax"), std::vector<Real>{2});
-    const TempCase odd(case2D("dx: 0.3\ntank:\n  shape: {type: box, min: [0, 0], max: [2, 1]}\n"
-                              "periodic: [x]\nfluid:\n  - shape: {type: box, min: [0, 0], max: [2, 1]}\n", "[0, 0]"));
+    const TempCase odd(
+        case2D("dx: 0.3\ntank:\n  shape: {type: box, min: [0, 0], max: [2, 1]}\n"
+               "periodic: [x]\nfluid:\n  - shape: {type: box, min: [0, 0], max: [2, 1]}\n",
+               "[0, 0]"));
     EXPECT_THAT(errorOf(odd), HasSubstr("'periodic': the tank's extent along x must be a whole number of dx"));
 }

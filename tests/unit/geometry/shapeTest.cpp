@@ -54,8 +54,9 @@ TEST(shape, wedgeGeometry) {
     EXPECT_NEAR(wedge.bounds().max.y(), height, 1e-15);
     // the normal of the right face points down and out at the deadrise angle
     const Vec<2> onFace(0.15, 0.15 * std::tan(M_PI / 6));
-    EXPECT_NEAR((wedge.outwardNormal(onFace + Vec<2>(0, -1e-4)) - Vec<2>(std::sin(M_PI / 6), -std::cos(M_PI / 6))).norm(),
-                0, 1e-6);
+    EXPECT_NEAR(
+        (wedge.outwardNormal(onFace + Vec<2>(0, -1e-4)) - Vec<2>(std::sin(M_PI / 6), -std::cos(M_PI / 6))).norm(), 0,
+        1e-6);
 }
 
 TEST(shape, selfIntersectingPolygonIsDetected) {

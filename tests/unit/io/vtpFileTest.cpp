@@ -79,7 +79,8 @@ TEST(vtpFile, unreadableFileIsAnError) {
 TEST(timeFolder, writeReplacesWholeFolderAndSeriesListsTimes) {
     const TempCase c(std::map<std::string, std::string>{});
     const Case cs = c.get();
-    writeTimeFolder(cs, "0", 0.0, {randomSet("fluid", SetKind::fluid, 2, 10, 1), randomSet("walls", SetKind::wall, 2, 5, 2)});
+    writeTimeFolder(cs, "0", 0.0,
+                    {randomSet("fluid", SetKind::fluid, 2, 10, 1), randomSet("walls", SetKind::wall, 2, 5, 2)});
     writeTimeFolder(cs, "0.05", 0.05, {randomSet("fluid", SetKind::fluid, 2, 10, 3)});
     // rewriting 0/ with fewer sets leaves no stale file behind
     writeTimeFolder(cs, "0", 0.0, {randomSet("fluid", SetKind::fluid, 2, 10, 4)});
@@ -89,7 +90,8 @@ TEST(timeFolder, writeReplacesWholeFolderAndSeriesListsTimes) {
     EXPECT_EQ(sets[0].field("mass").values, randomSet("fluid", SetKind::fluid, 2, 10, 4).field("mass").values);
     const std::string pvd = slurp(c.root() / "fluid.pvd");
     EXPECT_THAT(pvd, testing::HasSubstr("timestep=\"0\" group=\"\" part=\"0\" file=\"0/fluid.vtp\""));
-    EXPECT_THAT(pvd, testing::HasSubstr("timestep=\"0.050000000000000003\" group=\"\" part=\"0\" file=\"0.05/fluid.vtp\""));
+    EXPECT_THAT(pvd,
+                testing::HasSubstr("timestep=\"0.050000000000000003\" group=\"\" part=\"0\" file=\"0.05/fluid.vtp\""));
     // nothing but the time folders and series is left in the case
     for (const auto& e : std::filesystem::directory_iterator(c.root()))
         EXPECT_THAT(e.path().filename().string(), testing::Not(testing::HasSubstr("writing")));

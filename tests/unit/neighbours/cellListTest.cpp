@@ -56,7 +56,8 @@ void compareWithBruteForce(bool periodic = false) {
     // the order is a counting sort: cells ascending, stable within a cell
     for (std::size_t k = 1; k < n; ++k) {
         EXPECT_LE(cells.cellOfParticle()[k - 1], cells.cellOfParticle()[k]);
-        if (cells.cellOfParticle()[k - 1] == cells.cellOfParticle()[k]) EXPECT_LT(cells.order()[k - 1], cells.order()[k]);
+        if (cells.cellOfParticle()[k - 1] == cells.cellOfParticle()[k])
+            EXPECT_LT(cells.order()[k - 1], cells.order()[k]);
     }
 }
 

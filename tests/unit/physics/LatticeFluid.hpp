@@ -36,11 +36,19 @@ struct LatticeFluid {
         return p.minCoeff() > margin && p.maxCoeff() < n * dx - margin;
     }
     RatesInput<2> input(const Vec<2>& gravity = Vec<2>::Zero()) {
-        FluidArrays<2> f{set.data("position"), set.data("velocity"), set.data("density"), set.data("pressure"),
-                         set.data("mass"), set.size()};
+        FluidArrays<2> f{set.data("position"), set.data("velocity"), set.data("density"),
+                         set.data("pressure"), set.data("mass"),     set.size()};
         ArtificialViscosity av{0, 0, 1, h};
-        return RatesInput<2>{&grid, &cells.start(), &cells.cellOfParticle(), f, {}, gravity,
-                             gravity.norm() > 0 ? Vec<2>(-gravity.normalized()) : Vec<2>::Zero(), h, false, av};
+        return RatesInput<2>{&grid,
+                             &cells.start(),
+                             &cells.cellOfParticle(),
+                             f,
+                             {},
+                             gravity,
+                             gravity.norm() > 0 ? Vec<2>(-gravity.normalized()) : Vec<2>::Zero(),
+                             h,
+                             false,
+                             av};
     }
 };
 

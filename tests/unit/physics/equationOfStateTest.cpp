@@ -14,9 +14,9 @@ using testing::HasSubstr;
 namespace {
 
 EquationOfState eosOf(const std::string& equationOfState) {
-    return EquationOfState::fromProperties(Dictionary::parse(
-        "rho0: 1000\nc0: 250\nequationOfState: " + equationOfState + "\ngravity: [0, 0]\n", "fluidProperties",
-        "case/constant/fluidProperties"));
+    return EquationOfState::fromProperties(
+        Dictionary::parse("rho0: 1000\nc0: 250\nequationOfState: " + equationOfState + "\ngravity: [0, 0]\n",
+                          "fluidProperties", "case/constant/fluidProperties"));
 }
 
 }  // namespace

@@ -79,7 +79,8 @@ TEST(densityDiffusion, quadraticDensityDiffusesAtItsLaplacian) {
     const DensityDiffusion<DensityDiffusionType::molteniColagrossi>::Local none{};
     LatticeFluid L(40, 0.01, 1.3, CubicSpline::support);
     const Real c = 0.5;  // rho = rho0 + c y^2: Laplacian 2c (and volumes equal to 1e-6)
-    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.field("density").values[i] = L.rho0 + c * L.x(i).y() * L.x(i).y();
+    for (std::size_t i = 0; i < L.set.size(); ++i)
+        L.set.field("density").values[i] = L.rho0 + c * L.x(i).y() * L.x(i).y();
     // the lattice's Laplacian moment: sum_j V_j dy^2 (-dW/dr) / r, 1 for an exact Laplacian
     Real moment = 0;
     for (int i = -4; i <= 4; ++i)
@@ -111,7 +112,8 @@ TEST(densityDiffusion, fourtakasLeavesHydrostaticDensityAlone) {
     test::densityRate<CubicSpline, DensityDiffusionType::molteniColagrossi>(L.input(Vec<2>(0, -g)), mc, rateMC.data());
     Real largestF = 0, largestMC = 0;
     for (std::size_t i = 0; i < L.set.size(); ++i)
-        if (L.interior(i, 2)) largestF = std::max(largestF, std::fabs(rateF[i])), largestMC = std::max(largestMC, std::fabs(rateMC[i]));
+        if (L.interior(i, 2))
+            largestF = std::max(largestF, std::fabs(rateF[i])), largestMC = std::max(largestMC, std::fabs(rateMC[i]));
     // Molteni-Colagrossi diffuses the Tait curvature of the hydrostatic density (about
     // rho'' = -3.6 kg/m^5 here: rates up to 0.12 kg/m^3/s). Fourtakas et al.'s correction
     // about the free surface leaves 3-12% of it at depth (0.003-0.013, computed aside); taken
@@ -220,7 +222,8 @@ TEST(summationDensity, plainAndNormalisedOnALatticeAndAtItsEdge) {
         if (L.interior(i, 2)) EXPECT_NEAR(plain[i], L.rho0 * latticeSum, 1e-9);
         EXPECT_NEAR(normalised[i], L.rho0, 1e-9);  // everywhere, the edges included
         const Vec<2> p = L.x(i);
-        if (p.x() < L.dx && p.y() > 0.1 && p.y() < 0.2) EXPECT_LT(plain[i], 0.8 * L.rho0);  // truncated at the edge: 0.763 rho0
+        if (p.x() < L.dx && p.y() > 0.1 && p.y() < 0.2)
+            EXPECT_LT(plain[i], 0.8 * L.rho0);  // truncated at the edge: 0.763 rho0
     }
 }
 
@@ -304,7 +307,8 @@ TEST(particleShifting, regularLatticeStaysAndDisplacedParticleReturns) {
         const Real hUdt = 1e-6;
         const auto regular = shifts<WendlandC2>(L, hUdt);
         for (std::size_t i = 0; i < L.set.size(); ++i)
-            if (L.interior(i, WendlandC2::support)) EXPECT_NEAR(Eigen::Map<const Vec<2>>(regular.data() + 2 * i).norm(), 0, 1e-12 * L.dx);
+            if (L.interior(i, WendlandC2::support))
+                EXPECT_NEAR(Eigen::Map<const Vec<2>>(regular.data() + 2 * i).norm(), 0, 1e-12 * L.dx);
         const std::size_t c = nearest(L, Vec<2>(0.15, 0.15));
         const Vec<2> site = L.x(c), d = Vec<2>(0.6, -0.8) * 0.02 * L.dx;
         Vec<2> back[2];
@@ -314,8 +318,8 @@ TEST(particleShifting, regularLatticeStaysAndDisplacedParticleReturns) {
             back[k] = Eigen::Map<const Vec<2>>(s.data() + 2 * c);
         }
         L.set.vec<2>("position", c) = site;
-        EXPECT_LT(back[0].normalized().dot(d.normalized()), -0.999) << hdx;   // back towards the site
-        EXPECT_NEAR(back[1].norm() / back[0].norm(), 2.0, 0.02) << hdx;      // linear in d
+        EXPECT_LT(back[0].normalized().dot(d.normalized()), -0.999) << hdx;  // back towards the site
+        EXPECT_NEAR(back[1].norm() / back[0].norm(), 2.0, 0.02) << hdx;  // linear in d
     }
 }
 
@@ -347,6 +351,7 @@ TEST(particleShifting, freeSurfaceParticlesShiftAlongTheSurfaceOnly) {
     // and the limit: no shift longer than maxShift dx
     s = shifts<CubicSpline>(L, 1.0, 0.1);
     Real longest = 0;
-    for (std::size_t i = 0; i < L.set.size(); ++i) longest = std::max(longest, Eigen::Map<const Vec<2>>(s.data() + 2 * i).norm());
+    for (std::size_t i = 0; i < L.set.size(); ++i)
+        longest = std::max(longest, Eigen::Map<const Vec<2>>(s.data() + 2 * i).norm());
     EXPECT_NEAR(longest, 0.1 * L.dx, 1e-12);
 }

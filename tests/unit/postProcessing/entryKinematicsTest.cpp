@@ -18,9 +18,7 @@ namespace {
 std::string errorOf(const test::TempCase& c, Real gap) {
     try {
         EntryKinematics::read(c.get(), "wedge", gap, 0.1, false);
-    } catch (const Error& e) {
-        return e.what();
-    }
+    } catch (const Error& e) { return e.what(); }
     return "no error";
 }
 
@@ -40,8 +38,8 @@ TEST(entryKinematics, constantVelocityFirstContactAndDepthAreExact) {
 
 TEST(entryKinematics, velocityTableDepthIsTheTablesIntegral) {
     // 5 m/s falling to 1 m/s linearly over 0.04 s, then constant; keel 0.01 m above the surface
-    const test::TempCase c({{"constant/bodies",
-                             bodies("{type: velocityTable, times: [0, 0.04], velocities: [[0, -5], [0, -1]]}")}});
+    const test::TempCase c(
+        {{"constant/bodies", bodies("{type: velocityTable, times: [0, 0.04], velocities: [[0, -5], [0, -1]]}")}});
     const EntryKinematics e = EntryKinematics::read(c.get(), "wedge", 0.01, 0.1, false);
     EXPECT_FALSE(e.constantSpeed());
     auto depth = [](Real t) { return t <= 0.04 ? 5 * t - 50 * t * t - 0.01 : 0.12 + (t - 0.04) - 0.01; };
@@ -80,17 +78,22 @@ TEST(entryKinematics, freeBodyFromItsRecord) {
 }
 
 TEST(entryKinematics, refusesWhatItCannotReportOn) {
-    EXPECT_THAT(errorOf(test::TempCase({{"constant/bodies", bodies("{type: constantVelocity, velocity: [1, -4]}")}}), 0.01),
-                HasSubstr("vertical entries"));
+    EXPECT_THAT(
+        errorOf(test::TempCase({{"constant/bodies", bodies("{type: constantVelocity, velocity: [1, -4]}")}}), 0.01),
+        HasSubstr("vertical entries"));
     EXPECT_THAT(errorOf(test::TempCase({{"constant/bodies", bodies("{type: constantVelocity, velocity: [0, -4], "
                                                                    "rotation: {type: constantRate, rate: 10}}")}}),
                         0.01),
                 HasSubstr("bodies in translation"));
     // 4 m/s for 0.1 s does not reach a surface 1 m below
-    EXPECT_THAT(errorOf(test::TempCase({{"constant/bodies", bodies("{type: velocityTable, times: [0], velocities: [[0, -4]]}")}}), 1),
+    EXPECT_THAT(errorOf(test::TempCase(
+                            {{"constant/bodies", bodies("{type: velocityTable, times: [0], velocities: [[0, -4]]}")}}),
+                        1),
                 HasSubstr("does not reach the calm free surface"));
     EXPECT_THAT(errorOf(test::TempCase({{"constant/bodies", bodies("{type: fixed}")}}), 0.01),
                 HasSubstr("sphSlamLoads reports on bodies that enter the water"));
-    EXPECT_THAT(errorOf(test::TempCase({{"constant/bodies", std::string("bodies:\n  - name: box\n    motion: {type: fixed}\n")}}), 0.01),
+    EXPECT_THAT(errorOf(test::TempCase(
+                            {{"constant/bodies", std::string("bodies:\n  - name: box\n    motion: {type: fixed}\n")}}),
+                        0.01),
                 HasSubstr("no motion for body 'wedge'"));
 }

@@ -86,7 +86,8 @@ TEST(slamLoads, forceHistoryOfAWedgeAtConstantSpeed) {
     std::vector<Real> t, F;
     for (int k = 1; k <= 100; ++k) t.push_back(1e-4 * k), F.push_back(C * rho * V * V * V * t.back());
     std::ostringstream csv;
-    const ForceHistory h = forceHistory(t, F, 0, entry, *r, rho, [](Real x) { return x >= 5e-3; }, csv);
+    const ForceHistory h = forceHistory(
+        t, F, 0, entry, *r, rho, [](Real x) { return x >= 5e-3; }, csv);
     ASSERT_EQ(h.coefficient.size(), 100u);
     for (const Real c : h.coefficient) EXPECT_NEAR(c, C, 1e-9);
     EXPECT_EQ(h.windowed.size(), 51u);  // 5 ms to 10 ms
