@@ -12,8 +12,8 @@
 //     neighbours. For no-slip the viscous terms see the extrapolated velocity
 //       v_w = 2 v_wall - sum_f v_f W_wf / sum_f W_wf,
 //     which mirrors the fluid's velocity about the wall (Adami et al., eq. 22); without it a
-//     channel flow's wall sits half a layer too far out (Poiseuille 5.5% too fast at 40
-//     particles across). Free-slip switches the viscous terms with walls off.
+//     channel flow's wall sits half a layer too far out (the Poiseuille flow too fast;
+//     etc/doc/validation.md). Free-slip switches the viscous terms with walls off.
 //     Near a symmetry plane the sums also run over the fluid's mirror image (image), as the
 //     fluid's own sums and the loads on the wall do.
 

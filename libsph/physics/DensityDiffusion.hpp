@@ -10,8 +10,8 @@
 //       same hydrostatic difference taken about particle i's own state,
 //         rho^H_ji = rho(p_i + rho_i g z_ij) - rho_i   (z_ij = z_i - z_j, height difference),
 //       expanded to second order in z_ij. Both agree at the free surface; at depth the
-//       surface form leaves a spurious density source (a still column's pressure creeps up
-//       by about 0.5% per second at H / dx = 18), the local form 7x less (see the tests).
+//       surface form leaves a spurious density source (a still column's pressure creeps up),
+//       the local form far less (tests/unit/physics/pairTermsTest.cpp, densityDiffusion).
 //     antuono (Antuono et al. 2010, Marrone et al. 2011): psi_ij = 2 (rho_j - rho_i) r_ji / |r_ij|^2
 //       - (<grad rho>_i + <grad rho>_j), with the renormalised density gradient
 //       <grad rho>_i = sum_j (rho_j - rho_i) L_i grad_i W_ij V_j, L_i = [sum_j r_ji (x) grad_i W_ij V_j]^-1,

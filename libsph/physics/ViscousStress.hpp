@@ -9,8 +9,8 @@
 //     linear velocity on a full lattice), and the second sum its divergence: nu Laplacian(v)
 //     for a divergence-free flow; on a regular lattice it carries the square of the lattice's
 //     gradient moment M (sum_j V_j x_ji d_x W_ij, 1.0105 for the cubic spline at h = 1.3 dx),
-//     so a Poiseuille flow comes out 1.75% slow at 40 particles across where Morris's term
-//     is within 0.2%. It needs eps of every particle before the acceleration pass (a pass over
+//     so a Poiseuille flow comes out slower than with Morris's term (figures:
+//     etc/doc/validation.md). It needs eps of every particle before the acceleration pass (a pass over
 //     the recorded neighbours). A no-slip wall enters eps_i with its extrapolated velocity,
 //     and the acceleration through Morris's pair term with that velocity (LaminarViscosity.hpp):
 //     with eps_j = eps_i for the wall particles instead, the wall's shear gradient is lost and
