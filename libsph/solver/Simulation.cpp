@@ -361,8 +361,8 @@ void Simulation<D>::evaluateAcceleration() {
     if (eos_.gas())
         energyRateOf_(in, sys_.neighbours(), sys_.fluid().data("acceleration"),
                       sys_.fluid().data("energyRateOfAcceleration"));
-    times_.wallPressure += t1 - t0;
-    times_.acceleration += wallSeconds() - t1;
+    log_.times.wallPressure += t1 - t0;
+    log_.times.acceleration += wallSeconds() - t1;
 }
 
 template <int D>
@@ -426,17 +426,12 @@ template <int D>
 int Simulation<D>::run() {
     catchInterrupts();
     const Real interval = control_.writeInterval, end = control_.endTime;
-    const std::size_t particles = sys_.fluid().size();
     if (sys_.time() >= end * (1 - 1e-12)) {
         std::printf("Time %g is at or past endTime %g: nothing to do\n", sys_.time(), end);
         return 0;
     }
-    const Real startTime = sys_.time();
-    const bool terminal = ::isatty(STDOUT_FILENO);  // a progress bar instead of log lines
-    double nextBar = 0;
-    const auto wallStart = std::chrono::steady_clock::now();
-    auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(); };
-    const long firstStep = sys_.step();
+    log_.start(sys_.time(), end, sys_.step(), control_.logInterval, control_.timePrecision,
+               ::isatty(STDOUT_FILENO));  // a progress bar on a terminal, else log lines
     long nextWriteIndex = static_cast<long>(std::floor(sys_.time() / interval * (1 + 1e-12) + 1e-9)) + 1;
     for (auto& f : functions_) f->execute(*this);
     if (control_.fixedDeltaT && *control_.fixedDeltaT > stableTimeStep())
@@ -462,26 +457,7 @@ int Simulation<D>::run() {
             write(Case::timeName(sys_.time(), control_.timePrecision));
             ++nextWriteIndex;
         }
-        if (sys_.step() % control_.logInterval == 0 || writeNow || done || (terminal && seconds() > nextBar)) {
-            const double elapsed = seconds();
-            const double rate =
-                static_cast<double>(particles) * (sys_.step() - firstStep) / std::max<double>(elapsed, 1e-9);
-            const double eta = elapsed * (end - sys_.time()) / std::max<double>(sys_.time() - startTime, 1e-30);
-            if (terminal) {  // one line, redrawn: a progress bar
-                const int width = 30, filled = static_cast<int>(width * (sys_.time() - startTime) / (end - startTime));
-                std::printf("\r[%s%s] %3.0f%%  Time = %-10.6g step %-8ld %.3g particle-steps/s  ETA %.0f s   ",
-                            std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
-                            100.0 * (sys_.time() - startTime) / (end - startTime), sys_.time(), sys_.step(), rate, eta);
-                if (writeNow)
-                    std::printf("\n  written %s\n", Case::timeName(sys_.time(), control_.timePrecision).c_str());
-                nextBar = elapsed + 0.5;
-            } else {
-                std::printf(
-                    "Time = %-10.6g dt = %.3e  step %-8ld |v|max %-9.3g %.3g particle-steps/s  elapsed %.1f s  ETA %.0f s%s\n",
-                    sys_.time(), dt, sys_.step(), sys_.maxSpeed(), rate, elapsed, eta, writeNow ? "  (written)" : "");
-            }
-            std::fflush(stdout);
-        }
+        log_.afterStep(sys_.time(), dt, sys_.step(), sys_.maxSpeed(), sys_.fluid().size(), writeNow, done);
         if (done) break;
         if (const int signal = interruptSignal()) {
             const std::string name = Case::timeName(sys_.time(), std::max<double>(control_.timePrecision, 12));
@@ -492,8 +468,7 @@ int Simulation<D>::run() {
             return 128 + signal;
         }
     }
-    std::printf("\nEnd: %ld steps, %.1f s wall time, %.3g particle-steps/s\n", sys_.step() - firstStep, seconds(),
-                static_cast<double>(particles) * (sys_.step() - firstStep) / std::max<double>(seconds(), 1e-9));
+    log_.end(sys_.step());
     if (control_.removeLeaving) {
         const auto& a = sys_.fluid().attributes();
         const bool any = a.count("removedParticles") != 0;
@@ -501,8 +476,8 @@ int Simulation<D>::run() {
                     any ? a.at("removedParticles")[0] : 0.0, any ? a.at("removedMass")[0] : 0.0, sys_.fluid().size());
     }
     std::printf("Neighbours per fluid particle (fluid and solid, last step): %.1f\n",
-                static_cast<double>(pairCount()) / std::max<std::size_t>(1, particles));
-    const PhaseTimes& p = times_;
+                static_cast<double>(pairCount()) / std::max<std::size_t>(1, sys_.fluid().size()));
+    const RunLog::PhaseTimes& p = log_.times;
     std::printf(
         "Time in: sort %.1f s, density rate %.1f s, wall pressure %.1f s, acceleration %.1f s, "
         "update and checks %.1f s\n",

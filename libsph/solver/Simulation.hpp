@@ -32,6 +32,7 @@
 #include "solver/FluidRates.hpp"
 #include "solver/FluidSystem.hpp"
 #include "solver/RigidBodies.hpp"
+#include "solver/RunLog.hpp"
 #include "solver/SolverSettings.hpp"
 
 #include <array>
@@ -85,7 +86,7 @@ private:
     void advanceDensity(Real dt) override;
     bool gas() const override { return eos_.gas(); }
     void addPhaseTimes(double t0, double t1, double t2, double t3, double t4, double end) override {
-        times_.addStep(t0, t1, t2, t3, t4, end);
+        log_.times.addStep(t0, t1, t2, t3, t4, end);
     }
     const std::vector<Label>& sortPositions(const Real* x, std::size_t n) override { return sys_.sortPositions(x, n); }
     void ratesOf(const FluidArrays<D>& fluid, Real* densityRate, Real* acceleration) override;
@@ -169,23 +170,7 @@ private:
     std::function<void(const FluidArrays<D>&, std::size_t solid, Real dt)> dynamicWalls_;
     ArtificialViscosity artificial_;
 
-public:
-    //- Wall-clock seconds spent in each phase of the step
-    struct PhaseTimes {
-        double sort = 0, densityRate = 0, wallPressure = 0, acceleration = 0, update = 0;
-        //- A step's phases from its clock readings: t0 start, t1 after the move, t2 after the
-        //  sort, t3 after the density pass and update, t4 after the acceleration pass, now the end
-        //  (the acceleration pass books its own wall-pressure and acceleration times)
-        void addStep(double t0, double t1, double t2, double t3, double t4, double now) {
-            update += (t1 - t0) + (now - t4);
-            sort += t2 - t1;
-            densityRate += t3 - t2;
-        }
-    };
-    const PhaseTimes& phaseTimes() const { return times_; }
-
-private:
-    PhaseTimes times_;
+    RunLog log_;  // the progress lines, the end summary, the phase times
 };
 
 //- Run the solver on a case (dimension from its particle files); returns the exit status.
