@@ -9,6 +9,8 @@
 #include "kernels/Kernels.hpp"
 #include "solver/Simulation.hpp"
 
+#include "dictionary/Dictionary.hpp"
+
 #include <type_traits>
 
 namespace sph {
@@ -42,7 +44,23 @@ SolidArrays<D> Simulation<D>::solidArrays(std::size_t k) {
 }
 
 template <int D>
+WallFluid<D> Simulation<D>::wallFluid(const FluidArrays<D>& f) const {
+    // with the fluid's mirror image across the symmetry plane (its state refreshed first)
+    const Mirror* mirror = fluidImage();
+    if (mirror) fluidImageView_ = mirror->fluid();
+    return {&sys_.grid(),
+            &sys_.fluidCells().start(),
+            f,
+            mirror ? &fluidImageView_ : nullptr,
+            Vec<D>(gravity_ + bodyForce_),
+            sys_.h(),
+            &eos_};
+}
+
+template <int D>
 void Simulation<D>::bindScheme() {
+    walls_ = WallBoundarySelector<D>::New(
+        Dictionary::read(case_.system("sphSchemes"), "sphSchemes").subDict("wallBoundary"), "type", scheme_.kernel);
     artificial_ = ArtificialViscosity{scheme_.alpha, scheme_.beta, eos_.c0, sys_.h()};
     const Real g = gravity_.norm();
     const Real B = eos_.rho0 * eos_.c0 * eos_.c0 / eos_.gamma;
@@ -56,18 +74,6 @@ void Simulation<D>::bindScheme() {
         };
         densitySum_ = [](const RatesInput<D>& in, bool normalised, Real* rho, NeighbourList<D>& list,
                          const ShiftSums<D>* shift) { computeDensitySum<D, K>(in, normalised, rho, list, shift); };
-        dynamicWalls_ = [this](const FluidArrays<D>& f, std::size_t k, Real dt) {
-            advanceDynamicBoundary<D, K>(sys_.grid(), sys_.fluidCells().start(), f, sys_.solidCells(k).cellOfParticle(),
-                                         solidArrays(k), sys_.h(), eos_, dt);
-        };
-        wallPressure_ = [this](const FluidArrays<D>& f, std::size_t k) {
-            // and the fluid's mirror image across the symmetry plane (its state refreshed first)
-            const Mirror* mirror = fluidImage();
-            const FluidNeighbours<D> image = mirror ? mirror->fluid() : FluidNeighbours<D>{};
-            extrapolateWallPressure<D, K>(sys_.grid(), sys_.fluidCells().start(), f,
-                                          sys_.solidCells(k).cellOfParticle(), solidArrays(k),
-                                          Vec<D>(gravity_ + bodyForce_), sys_.h(), eos_, mirror ? &image : nullptr);
-        };
         withPressureGradient(scheme_.pressureGradient, [&](auto pg) {
             constexpr PressureGradientForm PG = decltype(pg)::value;
             solidLoads_ = [this](std::size_t k, const Vec<D>& reference) {
@@ -168,6 +174,9 @@ template void Simulation<1>::bindScheme();
 template void Simulation<2>::bindScheme();
 template void Simulation<3>::bindScheme();
 template SolidArrays<1> Simulation<1>::solidArrays(std::size_t);
+template WallFluid<1> Simulation<1>::wallFluid(const FluidArrays<1>&) const;
+template WallFluid<2> Simulation<2>::wallFluid(const FluidArrays<2>&) const;
+template WallFluid<3> Simulation<3>::wallFluid(const FluidArrays<3>&) const;
 template SolidArrays<2> Simulation<2>::solidArrays(std::size_t);
 template SolidArrays<3> Simulation<3>::solidArrays(std::size_t);
 

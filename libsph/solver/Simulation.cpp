@@ -107,7 +107,8 @@ void Simulation<D>::ratesOf(const FluidArrays<D>& f, Real* densityRate, Real* ac
         if (!sys_.neighbours().overflow) break;
         sys_.neighbours().resize(f.n, sys_.neighbours().capacity * 3 / 2 + 1);
     }
-    for (std::size_t k = 0; k < sys_.solidCount(); ++k) wallPressure_(f, k);
+    for (std::size_t k = 0; k < sys_.solidCount(); ++k)
+        walls_->beforeAcceleration(wallFluid(f), sys_.solidCells(k).cellOfParticle(), solidArrays(k));
     acceleration_(in, sys_.neighbours(), acceleration, nullptr);
 }
 
@@ -232,11 +233,20 @@ void Simulation<D>::printHeader(const std::string& startName) const {
 }
 
 template <int D>
-RatesInput<D> Simulation<D>::ratesInput() {
+FluidArrays<D> Simulation<D>::fluidArrays() {
     ParticleSet& fluid = sys_.fluid();
-    return ratesInput(FluidArrays<D>{fluid.data("position"), fluid.data("velocity"), fluid.data("density"),
-                                     fluid.data("pressure"), fluid.data("mass"), fluid.size(),
-                                     eos_.gas() ? sys_.soundSpeed().data() : nullptr});
+    return FluidArrays<D>{fluid.data("position"),
+                          fluid.data("velocity"),
+                          fluid.data("density"),
+                          fluid.data("pressure"),
+                          fluid.data("mass"),
+                          fluid.size(),
+                          eos_.gas() ? sys_.soundSpeed().data() : nullptr};
+}
+
+template <int D>
+RatesInput<D> Simulation<D>::ratesInput() {
+    return ratesInput(fluidArrays());
 }
 
 template <int D>
@@ -322,9 +332,10 @@ void Simulation<D>::evaluateDensityRate() {
 template <int D>
 void Simulation<D>::advanceDensity(Real dt) {
     ParticleSet& fluid = sys_.fluid();
-    if (scheme_.dynamicWalls()) {
-        const RatesInput<D> in = ratesInput();
-        for (std::size_t k = 0; k < sys_.solidCount(); ++k) dynamicWalls_(in.fluid, k, dt);
+    {  // the walls' state of their own, where they have one (DBC's density)
+        const WallFluid<D> f = wallFluid(fluidArrays());
+        for (std::size_t k = 0; k < sys_.solidCount(); ++k)
+            walls_->afterDensity(f, sys_.solidCells(k).cellOfParticle(), solidArrays(k), dt);
     }
     if (scheme_.density == SchemeSettings::Density::continuity) {
         const Real* drho = fluid.data("densityRate");
@@ -341,10 +352,12 @@ template <int D>
 void Simulation<D>::evaluateAcceleration() {
     RatesInput<D> in = ratesInput();
     double t0 = wallSeconds();
-    if (!scheme_.dynamicWalls()) {
+    if (walls_->fromFluid()) {
         refreshMirrors(
             SymmetryPlaneBoundary<D>::Of::fluid);  // the fluid's image, which the walls' extrapolation includes
-        for (std::size_t k = 0; k < sys_.solidCount(); ++k) wallPressure_(in.fluid, k);
+        const WallFluid<D> f = wallFluid(in.fluid);
+        for (std::size_t k = 0; k < sys_.solidCount(); ++k)
+            walls_->beforeAcceleration(f, sys_.solidCells(k).cellOfParticle(), solidArrays(k));
         refreshMirrors(
             SymmetryPlaneBoundary<D>::Of::solids);  // then the walls' images, with the pressure just extrapolated
     } else {

@@ -23,6 +23,7 @@
 #include "bodies/FreeBody.hpp"
 #include "boundaries/DampingZone.hpp"
 #include "boundaries/SymmetryPlaneBoundary.hpp"
+#include "boundaries/WallBoundary.hpp"
 #include "case/Case.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "integrators/Integrator.hpp"
@@ -99,6 +100,8 @@ private:
     void bindScheme();  // SchemeBinding.cpp
     SolidArrays<D> solidArrays(std::size_t solid);
     void sortIntoCells() { sys_.sortIntoCells(); }
+    //- The fluid's state as the passes read it
+    FluidArrays<D> fluidArrays();
     RatesInput<D> ratesInput();
     RatesInput<D> ratesInput(const FluidArrays<D>& fluid);
     void evaluateAcceleration() override;
@@ -166,8 +169,10 @@ private:
     std::function<Real(Real)> kernelW_;
     std::vector<std::unique_ptr<FunctionObject<D>>> functions_;
     void evaluateDensityRate() override;
-    std::function<void(const FluidArrays<D>&, std::size_t solid)> wallPressure_;
-    std::function<void(const FluidArrays<D>&, std::size_t solid, Real dt)> dynamicWalls_;
+    std::unique_ptr<WallBoundary<D>> walls_;  // the wall boundary treatment (sphSchemes wallBoundary)
+    //- The fluid as the wall boundary sees it (with its mirror image)
+    WallFluid<D> wallFluid(const FluidArrays<D>& f) const;
+    mutable FluidNeighbours<D> fluidImageView_{};
     ArtificialViscosity artificial_;
 
     RunLog log_;  // the progress lines, the end summary, the phase times

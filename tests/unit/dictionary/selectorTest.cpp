@@ -3,6 +3,7 @@
 // type is unreachable; and an unknown name is refused naming the key and the closest name.
 
 #include "bodies/BodyMotion.hpp"
+#include "boundaries/WallBoundary.hpp"
 #include "core/Error.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "integrators/Integrator.hpp"
@@ -49,6 +50,13 @@ TEST(selector, bodyMotionsAreTheSchemasTypes) {
     expectFamily<BodyMotionSelector<1>>(types);
     expectFamily<BodyMotionSelector<2>>(types);
     expectFamily<BodyMotionSelector<3>>(types);
+}
+
+TEST(selector, wallBoundariesAreTheSchemasTypes) {
+    const auto types = typesOf(schema("sphSchemes")["keys"]["wallBoundary"]);
+    expectFamily<WallBoundarySelector<1>>(types);
+    expectFamily<WallBoundarySelector<2>>(types);
+    expectFamily<WallBoundarySelector<3>>(types);
 }
 
 TEST(selector, integratorsAreTheSchemasChoices) {
