@@ -139,6 +139,20 @@ struct PrescribedMotions {
         });
     }
 };
+//- The prescribed turns (angles and rates in degrees in the dictionary)
+const AngularMotionSelector::Register constantRate("constantRate",
+                                                   [](const Dictionary& turn) -> std::unique_ptr<AngularMotion> {
+                                                       return std::make_unique<ConstantRate>(turn.scalar("rate") *
+                                                                                             M_PI / 180);
+                                                   });
+const AngularMotionSelector::Register sinusoidalTurn("sinusoidal",
+                                                     [](const Dictionary& turn) -> std::unique_ptr<AngularMotion> {
+                                                         const Real degree = M_PI / 180;
+                                                         return std::make_unique<SinusoidalTurn>(
+                                                             turn.scalar("amplitude") * degree,
+                                                             turn.scalar("frequency"), turn.scalar("phase") * degree);
+                                                     });
+
 const PrescribedMotions<1> prescribed1;
 const PrescribedMotions<2> prescribed2;
 const PrescribedMotions<3> prescribed3;
@@ -158,12 +172,7 @@ std::unique_ptr<BodyMotion<D>> makeBodyMotion(const Dictionary& motion, const Bo
         if (!(axis.norm() > 0)) turn.error("axis", "expected a non-zero vector");
         m->rotationAxis = axis.normalized();
     }
-    const Real degree = M_PI / 180;
-    if (turn.word("type") == "constantRate")
-        m->rotation = std::make_unique<ConstantRate>(turn.scalar("rate") * degree);
-    else
-        m->rotation = std::make_unique<SinusoidalTurn>(turn.scalar("amplitude") * degree, turn.scalar("frequency"),
-                                                       turn.scalar("phase") * degree);
+    m->rotation = AngularMotionSelector::New(turn, "type", turn);
     return m;
 }
 

@@ -106,6 +106,10 @@ struct BodyMotionContext {
 template <int D>
 using BodyMotionSelector = Selector<BodyMotion<D>, const Dictionary&, const BodyMotionContext<D>&>;
 
+//- The prescribed turns' selection table (a motion's `rotation` type), made from the entry;
+//  registered in BodyMotion.cpp
+using AngularMotionSelector = Selector<AngularMotion, const Dictionary&>;
+
 //- The motion a constant/bodies `motion` entry describes, with its prescribed `rotation`;
 //  nullptr for `fixed`
 template <int D>

@@ -52,6 +52,10 @@ TEST(selector, bodyMotionsAreTheSchemasTypes) {
     expectFamily<BodyMotionSelector<3>>(types);
 }
 
+TEST(selector, prescribedTurnsAreTheSchemasTypes) {
+    expectFamily<AngularMotionSelector>(typesOf(schema("bodies")["definitions"]["rotation"]));
+}
+
 TEST(selector, wallBoundariesAreTheSchemasTypes) {
     const auto types = typesOf(schema("sphSchemes")["keys"]["wallBoundary"]);
     expectFamily<WallBoundarySelector<1>>(types);
