@@ -21,7 +21,7 @@ public:
             using K = decltype(k);
             extrapolate_ = [](const WallFluid<D>& f, const std::vector<long>& cells, const SolidArrays<D>& solid) {
                 extrapolateWallPressure<D, K>(*f.grid, *f.start, f.fluid, cells, solid, f.gravity, f.h, *f.eos,
-                                              f.image);
+                                              f.image());
             };
         });
     }

@@ -25,10 +25,12 @@ struct WallFluid {
     const CellGrid<D>* grid;
     const std::vector<Label>* start;  // the fluid's cells
     FluidArrays<D> fluid;
-    const FluidNeighbours<D>* image;  // the fluid's mirror image across a symmetry plane, or nullptr
     Vec<D> gravity;  // with the body force
     Real h;
     const EquationOfState* eos;
+    FluidNeighbours<D> imageView{};  // the fluid's mirror image across a symmetry plane,
+    bool hasImage = false;  // where there is one
+    const FluidNeighbours<D>* image() const { return hasImage ? &imageView : nullptr; }
 };
 
 template <int D>
@@ -56,11 +58,6 @@ using WallBoundarySelector = Selector<WallBoundary<D>, const std::string&>;
 
 //- Registers a wall boundary T<D> of each dimension under its name (in T's own file)
 template <template <int> class T>
-struct AddWallBoundary {
-    explicit AddWallBoundary(const std::string& name) : one(name), two(name), three(name) {}
-    typename WallBoundarySelector<1>::template Add<T<1>> one;
-    typename WallBoundarySelector<2>::template Add<T<2>> two;
-    typename WallBoundarySelector<3>::template Add<T<3>> three;
-};
+using AddWallBoundary = AddInEveryDimension<WallBoundarySelector, T>;
 
 }  // namespace sph

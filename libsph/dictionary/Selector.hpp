@@ -72,4 +72,14 @@ private:
     }
 };
 
+//- Registers T<1>, T<2>, T<3> under one name in the selection tables SelectorOf<1..3> of a
+//  family templated on the dimension (function objects, integrators, wall boundaries)
+template <template <int> class SelectorOf, template <int> class T>
+struct AddInEveryDimension {
+    explicit AddInEveryDimension(const std::string& name) : one(name), two(name), three(name) {}
+    typename SelectorOf<1>::template Add<T<1>> one;
+    typename SelectorOf<2>::template Add<T<2>> two;
+    typename SelectorOf<3>::template Add<T<3>> three;
+};
+
 }  // namespace sph

@@ -103,12 +103,7 @@ using FunctionObjectSelector =
 
 //- Registers a function object T<D> of each dimension under its type name (in T's own file)
 template <template <int> class T>
-struct AddFunctionObject {
-    explicit AddFunctionObject(const std::string& name) : one(name), two(name), three(name) {}
-    typename FunctionObjectSelector<1>::template Add<T<1>> one;
-    typename FunctionObjectSelector<2>::template Add<T<2>> two;
-    typename FunctionObjectSelector<3>::template Add<T<3>> three;
-};
+using AddFunctionObject = AddInEveryDimension<FunctionObjectSelector, T>;
 
 //- The function objects of system/controlDict
 template <int D>

@@ -96,11 +96,6 @@ using IntegratorSelector = Selector<Integrator<D>, StepOperations<D>&, const Int
 
 //- Registers an integrator T<D> of each dimension under its name (in T's own file)
 template <template <int> class T>
-struct AddIntegrator {
-    explicit AddIntegrator(const std::string& name) : one(name), two(name), three(name) {}
-    typename IntegratorSelector<1>::template Add<T<1>> one;
-    typename IntegratorSelector<2>::template Add<T<2>> two;
-    typename IntegratorSelector<3>::template Add<T<3>> three;
-};
+using AddIntegrator = AddInEveryDimension<IntegratorSelector, T>;
 
 }  // namespace sph

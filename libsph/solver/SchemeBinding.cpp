@@ -45,16 +45,10 @@ SolidArrays<D> Simulation<D>::solidArrays(std::size_t k) {
 
 template <int D>
 WallFluid<D> Simulation<D>::wallFluid(const FluidArrays<D>& f) const {
+    WallFluid<D> w{&sys_.grid(), &sys_.fluidCells().start(), f, Vec<D>(gravity_ + bodyForce_), sys_.h(), &eos_};
     // with the fluid's mirror image across the symmetry plane (its state refreshed first)
-    const Mirror* mirror = fluidImage();
-    if (mirror) fluidImageView_ = mirror->fluid();
-    return {&sys_.grid(),
-            &sys_.fluidCells().start(),
-            f,
-            mirror ? &fluidImageView_ : nullptr,
-            Vec<D>(gravity_ + bodyForce_),
-            sys_.h(),
-            &eos_};
+    if (const Mirror* mirror = fluidImage()) w.imageView = mirror->fluid(), w.hasImage = true;
+    return w;
 }
 
 template <int D>

@@ -107,8 +107,9 @@ void Simulation<D>::ratesOf(const FluidArrays<D>& f, Real* densityRate, Real* ac
         if (!sys_.neighbours().overflow) break;
         sys_.neighbours().resize(f.n, sys_.neighbours().capacity * 3 / 2 + 1);
     }
+    const WallFluid<D> walls = wallFluid(f);
     for (std::size_t k = 0; k < sys_.solidCount(); ++k)
-        walls_->beforeAcceleration(wallFluid(f), sys_.solidCells(k).cellOfParticle(), solidArrays(k));
+        walls_->beforeAcceleration(walls, sys_.solidCells(k).cellOfParticle(), solidArrays(k));
     acceleration_(in, sys_.neighbours(), acceleration, nullptr);
 }
 

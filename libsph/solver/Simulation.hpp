@@ -172,7 +172,6 @@ private:
     std::unique_ptr<WallBoundary<D>> walls_;  // the wall boundary treatment (sphSchemes wallBoundary)
     //- The fluid as the wall boundary sees it (with its mirror image)
     WallFluid<D> wallFluid(const FluidArrays<D>& f) const;
-    mutable FluidNeighbours<D> fluidImageView_{};
     ArtificialViscosity artificial_;
 
     RunLog log_;  // the progress lines, the end summary, the phase times
