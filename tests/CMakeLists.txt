@@ -15,6 +15,30 @@ target_include_directories(updateGolden PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gold
 add_custom_target(regenerateGolden COMMAND ${CMAKE_COMMAND} -E env SPH_ETC=${PROJECT_SOURCE_DIR}/etc $<TARGET_FILE:updateGolden>
                   DEPENDS updateGolden COMMENT "Writing the golden files of tests/golden/")
 
+# The contributor's guide's worked examples (etc/doc/contributing.md, its cpp blocks), each
+# compiled as a file of its own so that the guide stays true to the library; not linked into it
+set(SPH_GUIDE ${PROJECT_SOURCE_DIR}/etc/doc/contributing.md)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SPH_GUIDE})
+file(READ ${SPH_GUIDE} guide)
+string(REPLACE ";" "<semicolon>" guide "${guide}")  # (a CMake list separates at semicolons)
+string(REGEX MATCHALL "```cpp\n[^`]*```" blocks "${guide}")
+set(SPH_GUIDE_EXAMPLES "")
+set(n 0)
+foreach(block IN LISTS blocks)
+  math(EXPR n "${n} + 1")
+  string(REGEX REPLACE "^```cpp\n" "" code "${block}")
+  string(REGEX REPLACE "```$" "" code "${code}")
+  string(REPLACE "<semicolon>" ";" code "${code}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/contributingExamples/example${n}.cpp "${code}")
+  list(APPEND SPH_GUIDE_EXAMPLES ${CMAKE_CURRENT_BINARY_DIR}/contributingExamples/example${n}.cpp)
+endforeach()
+if(n EQUAL 0)
+  message(FATAL_ERROR "${SPH_GUIDE}: no cpp examples found")
+endif()
+add_library(contributingExamples OBJECT ${SPH_GUIDE_EXAMPLES})
+target_link_libraries(contributingExamples PRIVATE sph)
+target_compile_options(contributingExamples PRIVATE -Wall -Wextra -Werror)
+
 # Command-line behaviour of sphGenerate, Allrun and Allclean
 add_test(NAME sphGenerateCommandLine
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphGenerateCli.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})

@@ -106,6 +106,11 @@ struct BodyMotionContext {
 template <int D>
 using BodyMotionSelector = Selector<BodyMotion<D>, const Dictionary&, const BodyMotionContext<D>&>;
 
+//- Registers a body motion T<D> of each dimension, made from (the motion entry, the context),
+//  under its type name (in T's own file)
+template <template <int> class T>
+using AddBodyMotion = AddInEveryDimension<BodyMotionSelector, T>;
+
 //- The prescribed turns' selection table (a motion's `rotation` type), made from the entry;
 //  registered in BodyMotion.cpp
 using AngularMotionSelector = Selector<AngularMotion, const Dictionary&>;

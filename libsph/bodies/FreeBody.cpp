@@ -15,16 +15,13 @@ namespace sph {
 namespace {
 
 template <int D>
-Vec<D> attribute(const ParticleSet& set, const char* name) {
-    const auto& values = set.attributes().at(name);
-    Vec<D> v = Vec<D>::Zero();
-    for (int d = 0; d < D && d < static_cast<int>(values.size()); ++d) v[d] = values[d];
-    return v;
+Vec<D> attribute(const ParticleSet& set, const AttributeName& a) {
+    return set.vectorAttribute<D>(a);
 }
 
 template <int D>
-AxialVector<D> axialAttribute(const ParticleSet& set, const char* name) {
-    const auto& values = set.attributes().at(name);
+AxialVector<D> axialAttribute(const ParticleSet& set, const AttributeName& a) {
+    const std::vector<Real>& values = set.attribute(a);  // its length checked where it was set
     AxialVector<D> v = AxialVector<D>::Zero();
     for (int d = 0; d < v.size() && d < static_cast<int>(values.size()); ++d) v[d] = values[d];
     return v;
@@ -88,29 +85,26 @@ FreeBody<D>::FreeBody(const Dictionary& motion, const ParticleSet& body, const V
     }
     relativeTolerance_ = motion.scalar("relativeTolerance");
 
-    const auto& attributes = body.attributes();
-    if (!attributes.count("referencePoint"))
+    if (!body.has(attributes::referencePoint))
         motion.error("type", "body '" + body.name() + "' has no referencePoint: regenerate the case with sphGenerate");
-    if (attributes.count("orientation")) {  // turned since generation (a restarted run)
-        const auto& o = attributes.at("orientation");
-        if (static_cast<int>(o.size()) != static_cast<int>(unturnedOrientation<D>().size()))
-            fail("body '" + body.name() + "': its orientation attribute has " + std::to_string(o.size()) +
-                 " values, expected " + std::to_string(unturnedOrientation<D>().size()));
+    if (body.has(
+            attributes::orientation)) {  // turned since generation (a restarted run; its length checked where read)
+        const std::vector<Real>& o = body.attribute(attributes::orientation);
         if constexpr (D == 3)
             q_ = Eigen::Quaternion<Real>(o[0], o[1], o[2], o[3]).normalized();
         else
             theta_ = o[0];
     }
-    const Vec<D> reference = attribute<D>(body, "referencePoint");
-    if (attributes.count("centreOfMass")) {  // a restarted run: the state the last one wrote
-        c_ = attribute<D>(body, "centreOfMass");
-        v_ = attribute<D>(body, "bodyVelocity");
-        omega_ = axialAttribute<D>(body, "angularVelocity");
-        fluidForce_ = attribute<D>(body, "fluidForce");
-        fluidMoment_ = axialAttribute<D>(body, "fluidMoment");
+    const Vec<D> reference = attribute<D>(body, attributes::referencePoint);
+    if (body.has(attributes::centreOfMass)) {  // a restarted run: the state the last one wrote
+        c_ = attribute<D>(body, attributes::centreOfMass);
+        v_ = attribute<D>(body, attributes::bodyVelocity);
+        omega_ = axialAttribute<D>(body, attributes::angularVelocity);
+        fluidForce_ = attribute<D>(body, attributes::fluidForce);
+        fluidMoment_ = axialAttribute<D>(body, attributes::fluidMoment);
     } else {
         c_ = motion.vector<D>("centreOfMass");
-        if (attributes.count("displacement")) c_ += attribute<D>(body, "displacement");
+        if (body.has(attributes::displacement)) c_ += attribute<D>(body, attributes::displacement);
         v_ = motion.vector<D>("velocity");
         for (int d = 0; d < D; ++d)
             if (!freeAxis_[d] && v_[d] != 0)
@@ -136,8 +130,8 @@ FreeBody<D>::FreeBody(const Dictionary& motion, const ParticleSet& body, const V
     }
     // reference point - centre of mass as generated: kept by a restarted run (recomputing it
     // from the turned state would differ by round-off, and the restart would not be exact)
-    if (attributes.count("generatedArm"))
-        generatedArm_ = attribute<D>(body, "generatedArm");
+    if (body.has(attributes::generatedArm))
+        generatedArm_ = attribute<D>(body, attributes::generatedArm);
     else
         generatedArm_ = orientation().transpose() * (reference - c_);
 }
@@ -350,18 +344,17 @@ Vec<D> FreeBody<D>::displacement(Real, Real) const {
 
 template <int D>
 void FreeBody<D>::storeState(ParticleSet& body) const {
-    auto& a = body.attributes();
-    a["centreOfMass"] = values(c_);
-    a["bodyVelocity"] = values(v_);
-    a["angularVelocity"] = values(omega_);
-    a["fluidForce"] = values(fluidForce_);
-    a["fluidMoment"] = values(fluidMoment_);
-    a["generatedArm"] = values(generatedArm_);
+    body.setAttribute(attributes::centreOfMass, values(c_));
+    body.setAttribute(attributes::bodyVelocity, values(v_));
+    body.setAttribute(attributes::angularVelocity, values(omega_));
+    body.setAttribute(attributes::fluidForce, values(fluidForce_));
+    body.setAttribute(attributes::fluidMoment, values(fluidMoment_));
+    body.setAttribute(attributes::generatedArm, values(generatedArm_));
     if (freeRotation_) {  // the integrator's orientation (the particles' sum of turns differs by round-off)
         if constexpr (D == 3)
-            a["orientation"] = {q_.w(), q_.x(), q_.y(), q_.z()};
+            body.setAttribute(attributes::orientation, {q_.w(), q_.x(), q_.y(), q_.z()});
         else if constexpr (D == 2)
-            a["orientation"] = {theta_};
+            body.setAttribute(attributes::orientation, {theta_});
     }
 }
 

@@ -16,7 +16,8 @@ namespace {
 template <int D>
 class AdamiWallBoundary : public WallBoundary<D> {
 public:
-    explicit AdamiWallBoundary(const std::string& kernel) {
+    AdamiWallBoundary(const Dictionary& entry, const std::string& kernel)
+        : contact_(entry.word("impact") == "acoustic") {
         withKernel(kernel, [&](auto k) {
             using K = decltype(k);
             extrapolate_ = [](const WallFluid<D>& f, const std::vector<long>& cells, const SolidArrays<D>& solid) {
@@ -26,12 +27,18 @@ public:
         });
     }
     bool fromFluid() const override { return true; }
+    bool contact() const override { return contact_; }
+    std::string describe() const override {
+        return contact_ ? "adami, contact with the water-hammer pressure of an approach (impact acoustic)"
+                        : "adami (impact none)";
+    }
     void beforeAcceleration(const WallFluid<D>& f, const std::vector<long>& cells,
                             const SolidArrays<D>& solid) const override {
         extrapolate_(f, cells, solid);
     }
 
 private:
+    bool contact_;
     std::function<void(const WallFluid<D>&, const std::vector<long>&, const SolidArrays<D>&)> extrapolate_;
 };
 

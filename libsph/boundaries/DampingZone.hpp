@@ -43,31 +43,32 @@ struct DampingZone {
     static DampingZone setUp(ParticleSet& fluid, const Vec<D>& gravity, Real dx, const std::array<bool, D>& periodic,
                              int symmetryAxis, Real width, Real rate, const std::string& where) {
         DampingZone z;
-        auto& attributes = fluid.attributes();
         const Real g = gravity.norm();
         auto height = [&](const Vec<D>& x) { return g > 0 ? -gravity.dot(x) / g : Real(0); };
-        if (!attributes.count("dampingWallsMin")) {  // the first start: the water's box, grown to the walls
+        using namespace attributes;
+        if (!fluid.has(dampingWallsMin)) {  // the first start: the water's box, grown to the walls
             if (fluid.size() == 0) fail(where + ": 'damping': no fluid to damp");
-            Vec<D> lo = fluid.vec<D>("position", 0), hi = lo;
+            const auto x = fluid.vectors<D>(fields::position);
+            Vec<D> lo = x[0], hi = lo;
             Real top = -HUGE_VAL;
             for (std::size_t i = 0; i < fluid.size(); ++i) {
-                lo = lo.cwiseMin(fluid.vec<D>("position", i));
-                hi = hi.cwiseMax(fluid.vec<D>("position", i));
-                top = std::max(top, height(fluid.vec<D>("position", i)));
+                lo = lo.cwiseMin(x[i]);
+                hi = hi.cwiseMax(x[i]);
+                top = std::max(top, height(x[i]));
             }
             lo -= Vec<D>::Constant(0.5 * dx);
             hi += Vec<D>::Constant(0.5 * dx);
-            attributes["dampingWallsMin"] = std::vector<Real>(lo.data(), lo.data() + D);
-            attributes["dampingWallsMax"] = std::vector<Real>(hi.data(), hi.data() + D);
-            attributes["dampingSurface"] = {top + 0.5 * dx};
+            fluid.setAttribute(dampingWallsMin, std::vector<Real>(lo.data(), lo.data() + D));
+            fluid.setAttribute(dampingWallsMax, std::vector<Real>(hi.data(), hi.data() + D));
+            fluid.setAttribute(dampingSurface, {top + 0.5 * dx});
         }
+        z.low = fluid.vectorAttribute<D>(dampingWallsMin);
+        z.high = fluid.vectorAttribute<D>(dampingWallsMax);
         for (int a = 0; a < D; ++a) {
-            z.low[a] = attributes["dampingWallsMin"][a];
-            z.high[a] = attributes["dampingWallsMax"][a];
             z.lowDamped[a] = !periodic[a] && a != symmetryAxis;
             z.highDamped[a] = !periodic[a] && (a != D - 1 || D == 1);  // not the free surface on top
         }
-        z.surface = attributes["dampingSurface"][0];
+        z.surface = fluid.attribute(dampingSurface)[0];
         z.width = width;
         z.rate = rate;
         for (int a = 0; a < D; ++a)
@@ -82,7 +83,7 @@ struct DampingZone {
     void damp(Real dt, ParticleSet& fluid, const EquationOfState& eos, const Vec<D>& gravity) const {
         const Real g = gravity.norm();
         const Real rhoStill = eos.density(eos.backgroundPressure);
-        apply(dt, fluid.size(), fluid.data("position"), fluid.data("velocity"), fluid.data("density"),
+        apply(dt, fluid.size(), fluid.data(fields::position), fluid.data(fields::velocity), fluid.data(fields::density),
               [&](const Eigen::Map<const Vec<D>>& x) {
                   if (g == 0) return rhoStill;
                   const Real depth = surface + gravity.dot(Vec<D>(x)) / g;

@@ -17,7 +17,7 @@ namespace {
 template <int D>
 class DynamicWallBoundary : public WallBoundary<D> {
 public:
-    explicit DynamicWallBoundary(const std::string& kernel) {
+    DynamicWallBoundary(const Dictionary&, const std::string& kernel) {
         withKernel(kernel, [&](auto k) {
             using K = decltype(k);
             advance_ = [](const WallFluid<D>& f, const std::vector<long>& cells, const SolidArrays<D>& solid, Real dt) {
@@ -26,6 +26,8 @@ public:
         });
     }
     bool fromFluid() const override { return false; }
+    bool advancedWithDensity() const override { return true; }
+    std::string describe() const override { return "dynamic boundary particles"; }
     void afterDensity(const WallFluid<D>& f, const std::vector<long>& cells, const SolidArrays<D>& solid,
                       Real dt) const override {
         advance_(f, cells, solid, dt);

@@ -72,7 +72,7 @@ public:
         for (Mirror& m : mirrors_) {
             if ((which == Of::fluid && m.source >= 0) || (which == Of::solids && m.source < 0)) continue;
             const ParticleSet& set = m.source < 0 ? *s.fluid : *s.solids[m.source];
-            const Real *rho = set.data("density"), *p = set.data("pressure");
+            const Real *rho = set.data(fields::density), *p = set.data(fields::pressure);
             const Real* viscous = m.source < 0 ? nullptr : (*s.viscous)[m.source].data();
             for (std::size_t k = 0; k < m.of.size(); ++k) {
                 m.rho[k] = rho[m.of[k]];
@@ -96,7 +96,7 @@ private:
         const int a = axis_;
         Mirror m;
         m.source = source;
-        const Real* x = set.data("position");
+        const Real* x = set.data(fields::position);
         for (std::size_t i = 0; i < set.size(); ++i)
             if (x[i * D + a] - position_ < reach_) m.of.push_back(i);
         const std::size_t n = m.of.size();
@@ -110,9 +110,9 @@ private:
         for (std::size_t k = 0; k < n; ++k) sorted[k] = m.of[m.cells.order()[k]];
         m.of.swap(sorted);
         m.x.resize(n * D), m.v.resize(n * D), m.viscous.resize(n * D), m.normal.resize(source < 0 ? 0 : n * D);
-        const Real* normal = source < 0 ? nullptr : set.data("normal");
+        const Real* normal = source < 0 ? nullptr : set.data(fields::normal);
         m.rho.resize(n), m.p.resize(n), m.m.resize(n);
-        const Real *v = set.data("velocity"), *mass = set.data("mass");
+        const Real *v = set.data(fields::velocity), *mass = set.data(fields::mass);
         for (std::size_t k = 0; k < n; ++k) {
             const std::size_t i = m.of[k];
             for (int d = 0; d < D; ++d) {

@@ -7,8 +7,10 @@
 //                acceleration pass (AdamiWall.hpp); the walls' contact (WallImpact.hpp) applies
 //       dynamic  DynamicWallBoundary.cpp: density from the continuity equation after the
 //                density pass (DynamicBoundary.hpp)
-//     The kernel is bound once, when the treatment is made.
+//     A treatment is made from its sphSchemes entry (it reads its own keys; every type has
+//     `slip`, which the viscous passes read) and the kernel's name, bound once there.
 
+#include "dictionary/Dictionary.hpp"
 #include "dictionary/Selector.hpp"
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleViews.hpp"
@@ -40,6 +42,13 @@ public:
     //- Whether the solids' pressure comes from the fluid before each acceleration pass
     //  (then the mirror images of the solids are refreshed after it)
     virtual bool fromFluid() const = 0;
+    //- Whether the solids have a state of their own advanced after each density pass
+    //  (afterDensity; only the kickDriftKick integrator calls it)
+    virtual bool advancedWithDensity() const { return false; }
+    //- Whether the walls' contact (WallImpact.hpp) acts between fluid and solids
+    virtual bool contact() const { return false; }
+    //- What the treatment is, for the run's header
+    virtual std::string describe() const = 0;
     //- Before the acceleration pass: solid set `solid` (its particles' cells in cellOfParticle)
     virtual void beforeAcceleration(const WallFluid<D>& f, const std::vector<long>& cellOfParticle,
                                     const SolidArrays<D>& solid) const {
@@ -52,9 +61,10 @@ public:
     }
 };
 
-//- The wall boundaries' selection table, made with the kernel's name
+//- The wall boundaries' selection table, made from the sphSchemes wallBoundary entry and the
+//  kernel's name
 template <int D>
-using WallBoundarySelector = Selector<WallBoundary<D>, const std::string&>;
+using WallBoundarySelector = Selector<WallBoundary<D>, const Dictionary&, const std::string&>;
 
 //- Registers a wall boundary T<D> of each dimension under its name (in T's own file)
 template <template <int> class T>

@@ -16,8 +16,8 @@ namespace {
 template <int D>
 class NearestFluid {
 public:
-    NearestFluid(const ParticleSet& fluid, Real radius) : fluid_(fluid), radius_(radius) {
-        for (std::size_t i = 0; i < fluid.size(); ++i) cells_[key(cell(fluid.vec<D>("position", i)))].push_back(i);
+    NearestFluid(const ParticleSet& fluid, Real radius) : x_(fluid.vectors<D>(fields::position)), radius_(radius) {
+        for (std::size_t i = 0; i < fluid.size(); ++i) cells_[key(cell(x_[i]))].push_back(i);
     }
     //- Index of the nearest fluid particle within the radius, or -1
     long find(const Vec<D>& p) const {
@@ -31,7 +31,7 @@ public:
             for (int d = 0; d < D; ++d) n[d] = c[d] + offset[d];
             if (auto it = cells_.find(key(n)); it != cells_.end())
                 for (std::size_t j : it->second) {
-                    const Real r = (fluid_.vec<D>("position", j) - p).norm();
+                    const Real r = (x_[j] - p).norm();
                     if (r <= bestDistance) bestDistance = r, best = static_cast<long>(j);
                 }
             int d = 0;
@@ -52,7 +52,7 @@ private:
         for (int d = 0; d < D; ++d) k = k * 2000003LL + (c[d] + 1000000);
         return k;
     }
-    const ParticleSet& fluid_;
+    VectorView<D, const Real> x_;
     Real radius_;
     std::unordered_map<long long, std::vector<std::size_t>> cells_;
 };
@@ -78,19 +78,19 @@ void setInitialPressure(const GenerationSpec<D>& spec, const std::vector<int>& r
             for (std::size_t i = 0; i < set.size(); ++i) {
                 const FluidRegion<D>& region = spec.fluid[regionOf[i]];
                 const Real rho = region.density.value_or(eos.rho0), p = region.pressure.value_or(pb);
-                set.field("pressure").values[i] = p;
-                set.field("density").values[i] = rho;
-                set.field("mass").values[i] = rho * std::pow(region.spacing.value_or(spec.dx()), D);
+                set.data(fields::pressure)[i] = p;
+                set.data(fields::density)[i] = rho;
+                set.data(fields::mass)[i] = rho * std::pow(region.spacing.value_or(spec.dx()), D);
                 e.values[i] = eos.gasEnergy(p, rho);
             }
         }
         return;
     }
     auto setState = [&](ParticleSet& set, std::size_t i, Real p) {
-        set.field("pressure").values[i] = p;
-        set.field("density").values[i] = eos.density(p);
+        set.data(fields::pressure)[i] = p;
+        set.data(fields::density)[i] = eos.density(p);
         // the particle's volume m / rho stays the lattice cell dx^D
-        set.field("mass").values[i] = eos.density(p) * cellVolume;
+        set.data(fields::mass)[i] = eos.density(p) * cellVolume;
     };
     if (g == 0) {
         for (auto& set : sets)
@@ -99,7 +99,9 @@ void setInitialPressure(const GenerationSpec<D>& spec, const std::vector<int>& r
     }
     const Vec<D> up = -spec.gravity / g;
     ParticleSet& fluid = sets[0];
-    auto height = [&](const ParticleSet& set, std::size_t i) { return up.dot(set.vec<D>("position", i)); };
+    auto height = [&](const ParticleSet& set, std::size_t i) {
+        return up.dot(Vec<D>(set.vectors<D>(fields::position)[i]));
+    };
 
     std::vector<Real> level(spec.fluid.size(), -std::numeric_limits<Real>::infinity());
     for (std::size_t i = 0; i < fluid.size(); ++i)
@@ -112,11 +114,11 @@ void setInitialPressure(const GenerationSpec<D>& spec, const std::vector<int>& r
     const NearestFluid<D> nearest(fluid, (spec.layers + 1) * spec.dx());
     for (std::size_t s = 1; s < sets.size(); ++s)
         for (std::size_t i = 0; i < sets[s].size(); ++i) {
-            const long f = nearest.find(sets[s].vec<D>("position", i));
+            const long f = nearest.find(sets[s].vectors<D>(fields::position)[i]);
             Real p = pb;
             if (f >= 0)
-                p = std::max(
-                    pb, fluid.field("pressure").values[f] + eos.rho0 * g * (height(fluid, f) - height(sets[s], i)));
+                p = std::max(pb,
+                             fluid.data(fields::pressure)[f] + eos.rho0 * g * (height(fluid, f) - height(sets[s], i)));
             setState(sets[s], i, p);
         }
 }

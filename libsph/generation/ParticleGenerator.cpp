@@ -60,12 +60,13 @@ struct SetBuilder {
     }
     ParticleSet build(const std::string& name, SetKind kind, Real mass) const {
         ParticleSet set = ParticleSet::withStandardFields(name, kind, D, position.size());
-        for (std::size_t i = 0; i < position.size(); ++i) {
-            set.vec<D>("position", i) = position[i];
-            set.vec<D>("velocity", i) = velocity[i];
-            if (kind != SetKind::fluid) set.vec<D>("normal", i) = normal[i];
+        const auto x = set.vectors<D>(fields::position), v = set.vectors<D>(fields::velocity);
+        for (std::size_t i = 0; i < position.size(); ++i) x[i] = position[i], v[i] = velocity[i];
+        if (kind != SetKind::fluid) {
+            const auto n = set.vectors<D>(fields::normal);
+            for (std::size_t i = 0; i < position.size(); ++i) n[i] = normal[i];
         }
-        for (auto& m : set.field("mass").values) m = mass;
+        for (auto& m : set.field(fields::mass).values) m = mass;
         return set;
     }
 };
@@ -208,16 +209,17 @@ std::vector<ParticleSet> generateParticles(const GenerationSpec<D>& spec, bool s
     }
     for (const auto& body : spec.bodies) {
         ParticleSet set = buildBody(spec, body, progress).build(body.name, SetKind::body, mass);
-        set.attributes()["referencePoint"] =
-            std::vector<Real>(body.referencePoint.data(), body.referencePoint.data() + D);
-        set.attributes()["displacement"] = std::vector<Real>(D, 0.0);  // moved since generation
+        set.setAttribute(attributes::referencePoint,
+                         std::vector<Real>(body.referencePoint.data(), body.referencePoint.data() + D));
+        set.setAttribute(attributes::displacement, std::vector<Real>(D, 0.0));  // moved since generation
         sets.push_back(std::move(set));
     }
     setInitialPressure(spec, regionOf, sets);
     for (auto& set : sets) {
-        set.attributes()["particleSpacing"] = {spec.dx()};
+        set.setAttribute(attributes::particleSpacing, {spec.dx()});
         if (spec.symmetry)
-            set.attributes()["symmetryPlane"] = {static_cast<Real>(spec.symmetry->axis), spec.symmetry->position};
+            set.setAttribute(attributes::symmetryPlane,
+                             {static_cast<Real>(spec.symmetry->axis), spec.symmetry->position});
     }
     std::vector<Real> axes, lo, hi;
     for (int a = 0; a < D; ++a)
@@ -228,9 +230,9 @@ std::vector<ParticleSet> generateParticles(const GenerationSpec<D>& spec, bool s
         }
     if (!axes.empty())
         for (auto& set : sets) {
-            set.attributes()["periodicAxes"] = axes;
-            set.attributes()["periodMin"] = lo;
-            set.attributes()["periodMax"] = hi;
+            set.setAttribute(attributes::periodicAxes, axes);
+            set.setAttribute(attributes::periodMin, lo);
+            set.setAttribute(attributes::periodMax, hi);
         }
     return sets;
 }

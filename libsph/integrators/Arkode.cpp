@@ -25,9 +25,9 @@ public:
         const ParticleSet& fluid = run.fluidSet();
         const std::size_t n = fluid.size();
         std::vector<double> y(n * (2 * D + 1)), tolerance(y.size());
-        std::copy(fluid.data("position"), fluid.data("position") + n * D, y.begin());
-        std::copy(fluid.data("velocity"), fluid.data("velocity") + n * D, y.begin() + n * D);
-        std::copy(fluid.data("density"), fluid.data("density") + n, y.begin() + 2 * n * D);
+        std::copy(fluid.data(fields::position), fluid.data(fields::position) + n * D, y.begin());
+        std::copy(fluid.data(fields::velocity), fluid.data(fields::velocity) + n * D, y.begin() + n * D);
+        std::copy(fluid.data(fields::density), fluid.data(fields::density) + n, y.begin() + 2 * n * D);
         const double rtol = settings.relativeTolerance;
         std::fill(tolerance.begin(), tolerance.begin() + n * D, rtol * settings.dx);
         std::fill(tolerance.begin() + n * D, tolerance.begin() + 2 * n * D, rtol * settings.c0);
@@ -46,17 +46,18 @@ public:
         const double before = run.now();
         run.setNow(ode_->step(tStop, run.stableTimeStep()));
         const double* y = ode_->state();
-        Real* x = fluid.data("position");
+        Real* x = fluid.data(fields::position);
         std::copy(y, y + n * D, x);
         for (std::size_t i = 0; i < n; ++i) run.keepInDomain(x + i * D);
-        std::copy(y + n * D, y + 2 * n * D, fluid.data("velocity"));
-        std::copy(y + 2 * n * D, y + 2 * n * D + n, fluid.data("density"));
+        std::copy(y + n * D, y + 2 * n * D, fluid.data(fields::velocity));
+        std::copy(y + 2 * n * D, y + 2 * n * D + n, fluid.data(fields::density));
         run.updatePressure();
         // for output, the rates of the last stage, back in the stored order
+        Real *a = fluid.data(fields::acceleration), *drho = fluid.data(fields::densityRate);
         for (std::size_t k = 0; k < n; ++k) {
             const std::size_t i = static_cast<std::size_t>(order_[k]);
-            for (int d = 0; d < D; ++d) fluid.data("acceleration")[i * D + d] = a_[k * D + d];
-            fluid.data("densityRate")[i] = drho_[k];
+            for (int d = 0; d < D; ++d) a[i * D + d] = a_[k * D + d];
+            drho[i] = drho_[k];
         }
         run.sortPositions(x, n);  // cells of the new positions, for the function objects (through order())
         run.endAdaptiveStep();
@@ -71,7 +72,7 @@ private:
         wrapped_.assign(x, x + n * D);
         for (std::size_t i = 0; i < n; ++i) run_.keepInDomain(wrapped_.data() + i * D);
         order_ = run_.sortPositions(wrapped_.data(), n);
-        const Real* mass = run_.fluidSet().data("mass");
+        const Real* mass = run_.fluidSet().data(fields::mass);
         x_.resize(n * D), v_.resize(n * D), rho_.resize(n), p_.resize(n), m_.resize(n), a_.resize(n * D),
             drho_.resize(n);
         for (std::size_t k = 0; k < n; ++k) {

@@ -31,8 +31,8 @@ public:
         const Real half = 0.5 * dt;
         const double t0 = wallSeconds();
         {
-            Real *x = fluid.data("position"), *v = fluid.data("velocity");
-            const Real* a = fluid.data("acceleration");
+            Real *x = fluid.data(fields::position), *v = fluid.data(fields::velocity);
+            const Real* a = fluid.data(fields::acceleration);
 #pragma omp parallel for schedule(static)
             for (std::size_t i = 0; i < n; ++i) {
                 for (int d = 0; d < D; ++d) {
@@ -55,14 +55,14 @@ public:
         run.evaluateAcceleration();
         const double t4 = wallSeconds();
         {
-            Real* v = fluid.data("velocity");
-            const Real* a = fluid.data("acceleration");
+            Real* v = fluid.data(fields::velocity);
+            const Real* a = fluid.data(fields::acceleration);
 #pragma omp parallel for schedule(static)
             for (std::size_t i = 0; i < n * D; ++i) v[i] += half * a[i];
             run.kickEnergy(half);
             if (run.gas()) {  // the energy rate at the kicked velocity, for the next step's first kick
-                Real* de = fluid.data("energyRate");
-                const Real* deA = fluid.data("energyRateOfAcceleration");
+                Real* de = fluid.data(fields::energyRate);
+                const Real* deA = fluid.data(fields::energyRateOfAcceleration);
 #pragma omp parallel for schedule(static)
                 for (std::size_t i = 0; i < n; ++i) de[i] += half * deA[i];
             }

@@ -28,8 +28,9 @@ public:
         const double start = run.now();
         const double t0 = wallSeconds();
         {  // predictor: half a step with the last evaluation's rates
-            Real *x = fluid.data("position"), *v = fluid.data("velocity"), *rho = fluid.data("density");
-            const Real *a = fluid.data("acceleration"), *drho = fluid.data("densityRate");
+            Real *x = fluid.data(fields::position), *v = fluid.data(fields::velocity),
+                 *rho = fluid.data(fields::density);
+            const Real *a = fluid.data(fields::acceleration), *drho = fluid.data(fields::densityRate);
             startX_.assign(x, x + n * D), startV_.assign(v, v + n * D), startRho_.assign(rho, rho + n);
 #pragma omp parallel for schedule(static)
             for (std::size_t i = 0; i < n; ++i) {
@@ -54,8 +55,9 @@ public:
         run.evaluateAcceleration();
         const double t4 = wallSeconds();
         {  // corrector and the full step from the start state: phi = phi0 + dt rate_h
-            Real *x = fluid.data("position"), *v = fluid.data("velocity"), *rho = fluid.data("density");
-            const Real *a = fluid.data("acceleration"), *drho = fluid.data("densityRate");
+            Real *x = fluid.data(fields::position), *v = fluid.data(fields::velocity),
+                 *rho = fluid.data(fields::density);
+            const Real *a = fluid.data(fields::acceleration), *drho = fluid.data(fields::densityRate);
 #pragma omp parallel for schedule(static)
             for (std::size_t i = 0; i < n; ++i) {
                 for (int d = 0; d < D; ++d) {

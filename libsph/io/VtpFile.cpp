@@ -207,7 +207,7 @@ ParticleSet readVtp(const fs::path& file, double* time) {
         if (name == "dimension") continue;
         std::vector<Real> values(static_cast<std::size_t>(a->GetNumberOfTuples()));
         for (std::size_t i = 0; i < values.size(); ++i) values[i] = a->GetComponent(static_cast<vtkIdType>(i), 0);
-        set.attributes()[name] = values;
+        set.setAttribute(name, std::move(values), file.string());
     }
     return set;
 }

@@ -67,6 +67,59 @@ const Field& ParticleSet::field(const std::string& name) const {
     fail("particle set '" + name_ + "' has no field '" + name + "'");
 }
 
+const Field& ParticleSet::checked(const FieldName& f) const {
+    const Field& field = this->field(f.name);
+    if (field.components != (f.vector ? dimension_ : 1))
+        fail("particle set '" + name_ + "': field '" + f.name + "' has " + std::to_string(field.components) +
+             " components, expected " + std::to_string(f.vector ? dimension_ : 1));
+    return field;
+}
+
+template <int D>
+const Field& ParticleSet::dimensionChecked(const FieldName& f) const {
+    if (!f.vector || D != dimension_)
+        fail("particle set '" + name_ + "' (" + std::to_string(dimension_) + "D): field '" + f.name +
+             "' asked for as " + std::to_string(D) + "D vectors");
+    return checked(f);
+}
+
+template const Field& ParticleSet::dimensionChecked<1>(const FieldName&) const;
+template const Field& ParticleSet::dimensionChecked<2>(const FieldName&) const;
+template const Field& ParticleSet::dimensionChecked<3>(const FieldName&) const;
+
+const std::vector<Real>& ParticleSet::attribute(const AttributeName& a) const {
+    const auto it = attributes_.find(a.name);
+    if (it == attributes_.end())
+        fail("particle set '" + name_ + "' has no " + a.name + " attribute (" + a.meaning +
+             "): regenerate the case with sphGenerate");
+    return it->second;
+}
+
+std::vector<Real>& ParticleSet::attribute(const AttributeName& a) {
+    return const_cast<std::vector<Real>&>(static_cast<const ParticleSet&>(*this).attribute(a));
+}
+
+void ParticleSet::setAttribute(const AttributeName& a, std::vector<Real> values) {
+    if (!attributeLengthFits(a, dimension_, values.size()))
+        fail("particle set '" + name_ + "': attribute " + a.name + " given " + std::to_string(values.size()) +
+             " numbers, expected " + expectedAttributeLength(a, dimension_));
+    attributes_[a.name] = std::move(values);
+}
+
+void ParticleSet::setAttribute(const std::string& name, std::vector<Real> values, const std::string& where) {
+    const AttributeName* a = findAttribute(name);
+    if (!a) {
+        std::vector<std::string> names;
+        for (const AttributeName& known : knownAttributes()) names.push_back(known.name);
+        fail(where + ": unknown set attribute '" + name + "'; did you mean '" + closestMatch(name, names) +
+             "'? (particle files are written by sphGenerate and sphSolve)");
+    }
+    if (!attributeLengthFits(*a, dimension_, values.size()))
+        fail(where + ": attribute " + name + " has " + std::to_string(values.size()) + " numbers, expected " +
+             expectedAttributeLength(*a, dimension_) + " in " + std::to_string(dimension_) + "D");
+    attributes_[name] = std::move(values);
+}
+
 void ParticleSet::resize(std::size_t n) {
     size_ = n;
     for (auto& f : fields_) f.values.resize(n * f.components, Real(0));

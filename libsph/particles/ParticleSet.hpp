@@ -8,12 +8,17 @@
 //     Standard fields (all SI): position [m], velocity [m/s], density [kg/m^3],
 //     pressure [Pa], mass [kg]; walls and bodies add normal [-], the unit normal of the solid
 //     surface pointing out of the solid into the fluid.
-//     Set attributes (constant over the set, e.g. a body's referencePoint) are kept as named
-//     lists of numbers.
+//     The solver looks its fields up by the names of particles/FieldNames.hpp, once per pass
+//     (data, vectors), the shape checked there. Set attributes (numbers constant over the set,
+//     e.g. a body's referencePoint) are those of particles/SetAttributes.hpp, their lengths
+//     checked where they are set.
 
 #include "core/Types.hpp"
+#include "particles/FieldNames.hpp"
+#include "particles/SetAttributes.hpp"
 
 #include <map>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -22,6 +27,17 @@ namespace sph {
 enum class SetKind { fluid, wall, body };
 std::string kindName(SetKind kind);
 SetKind kindFromName(const std::string& name);
+
+//- A vector field's values as points of dimension D: view[i] is particle i's vector
+template <int D, class R = Real>
+struct VectorView {
+    R* values = nullptr;
+    std::size_t size = 0;
+    auto operator[](std::size_t i) const {
+        using V = std::conditional_t<std::is_const_v<R>, const Vec<D>, Vec<D>>;
+        return Eigen::Map<V>(values + i * D);
+    }
+};
 
 struct Field {
     std::string name;
@@ -60,23 +76,54 @@ public:
     Real* data(const std::string& name) { return field(name).values.data(); }
     const Real* data(const std::string& name) const { return field(name).values.data(); }
 
-    //- Typed view of a vector field's particle i
+    //- A field the solver knows, its shape checked (FieldNames.hpp)
+    Field& field(const FieldName& f) { return checked(f); }
+    const Field& field(const FieldName& f) const { return checked(f); }
+    Real* data(const FieldName& f) { return checked(f).values.data(); }
+    const Real* data(const FieldName& f) const { return checked(f).values.data(); }
+    bool hasField(const FieldName& f) const { return hasField(std::string(f.name)); }
+    //- Register a field the solver knows with its unit and shape
+    Field& addField(const FieldName& f) { return addField(f.name, f.unit, f.vector ? dimension_ : 1); }
+    //- A vector field as points of dimension D, looked up once: view[i] is particle i's
     template <int D>
-    Eigen::Map<Vec<D>> vec(const std::string& name, std::size_t i) {
-        return Eigen::Map<Vec<D>>(field(name).values.data() + i * D);
+    VectorView<D> vectors(const FieldName& f) {
+        return {dimensionChecked<D>(f).values.data(), size_};
     }
     template <int D>
-    Eigen::Map<const Vec<D>> vec(const std::string& name, std::size_t i) const {
-        return Eigen::Map<const Vec<D>>(field(name).values.data() + i * D);
+    VectorView<D, const Real> vectors(const FieldName& f) const {
+        return {dimensionChecked<D>(f).values.data(), size_};
     }
 
-    std::map<std::string, std::vector<Real>>& attributes() { return attributes_; }
+    //- The set's attributes by name, as written to its particle file
     const std::map<std::string, std::vector<Real>>& attributes() const { return attributes_; }
+    bool has(const AttributeName& a) const { return attributes_.count(a.name) != 0; }
+    //- An attribute's numbers; an error naming the set where it has none
+    const std::vector<Real>& attribute(const AttributeName& a) const;
+    std::vector<Real>& attribute(const AttributeName& a);
+    //- A point or vector attribute (length dimension)
+    template <int D>
+    Vec<D> vectorAttribute(const AttributeName& a) const {
+        return Eigen::Map<const Vec<D>>(attribute(a).data());
+    }
+    //- Set an attribute; its length is checked against SetAttributes.hpp
+    void setAttribute(const AttributeName& a, std::vector<Real> values);
+    //- Set the attribute of that name; an unknown name or a wrong length is an error naming where
+    //  (the particle file read)
+    void setAttribute(const std::string& name, std::vector<Real> values, const std::string& where);
 
     //- Bytes held by the fields
     std::size_t bytes() const;
 
 private:
+    const Field& checked(const FieldName& f) const;
+    Field& checked(const FieldName& f) { return const_cast<Field&>(static_cast<const ParticleSet&>(*this).checked(f)); }
+    template <int D>
+    const Field& dimensionChecked(const FieldName& f) const;
+    template <int D>
+    Field& dimensionChecked(const FieldName& f) {
+        return const_cast<Field&>(static_cast<const ParticleSet&>(*this).dimensionChecked<D>(f));
+    }
+
     std::string name_;
     SetKind kind_;
     int dimension_;

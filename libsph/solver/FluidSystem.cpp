@@ -46,36 +46,43 @@ FluidSystem<D>::FluidSystem(const Case& c, const RunControl& control, const Equa
     }
     if (!haveFluid) fail(c.timePath(start.name).string() + ": no fluid set");
     ParticleSet& fluid = sets_[fluid_];
-    const auto spacing = fluid.attributes().find("particleSpacing");
-    if (spacing == fluid.attributes().end() || spacing->second.empty())
+    if (!fluid.has(attributes::particleSpacing))
         fail(c.timePath(start.name).string() +
              "/fluid.vtp has no particleSpacing attribute: regenerate with sphGenerate");
-    dx_ = spacing->second[0];
+    dx_ = fluid.attribute(attributes::particleSpacing)[0];
     h_ = hdx * dx_;
+    if (fluid.has(attributes::symmetryPlane)) {
+        const std::vector<Real>& plane = fluid.attribute(attributes::symmetryPlane);
+        symmetryPlane_ = SymmetryPlaneAt{static_cast<int>(plane[0]), plane[1]};
+        if (symmetryPlane_->axis < 0 || symmetryPlane_->axis >= D)
+            fail(c.timePath(start.name).string() + "/fluid.vtp: symmetryPlane's axis " +
+                 std::to_string(symmetryPlane_->axis) + " is not one of the " + std::to_string(D) + " axes");
+    }
 
     // the domain: controlDict, else the one this run started with, else the particles' box
     // (with a symmetry plane: and its mirror image) grown
-    auto& attributes = fluid.attributes();
     if (control_.domain) {
         const auto& [lo, hi] = *control_.domain;
         if (lo.size() != D || hi.size() != D)
             fail(control_.domainWhere + ": expected " + std::to_string(D) + " components");
         for (int d = 0; d < D; ++d) domain_.min[d] = lo[d], domain_.max[d] = hi[d];
-    } else if (attributes.count("domainMin") && attributes.count("domainMax")) {
-        for (int d = 0; d < D; ++d)
-            domain_.min[d] = attributes["domainMin"][d], domain_.max[d] = attributes["domainMax"][d];
+    } else if (fluid.has(attributes::domainMin) && fluid.has(attributes::domainMax)) {
+        domain_.min = fluid.vectorAttribute<D>(attributes::domainMin);
+        domain_.max = fluid.vectorAttribute<D>(attributes::domainMax);
     } else {
         domain_.min = Vec<D>::Constant(HUGE_VAL);
         domain_.max = Vec<D>::Constant(-HUGE_VAL);
-        for (const auto& set : sets_)
+        for (const auto& set : sets_) {
+            const auto x = set.vectors<D>(fields::position);
             for (std::size_t i = 0; i < set.size(); ++i) {
-                domain_.min = domain_.min.cwiseMin(set.vec<D>("position", i));
-                domain_.max = domain_.max.cwiseMax(set.vec<D>("position", i));
+                domain_.min = domain_.min.cwiseMin(x[i]);
+                domain_.max = domain_.max.cwiseMax(x[i]);
             }
+        }
         // a half domain: the box of the whole (its mirror image too), so the images fit
-        if (const auto sym = attributes.find("symmetryPlane"); sym != attributes.end() && sym->second.size() == 2) {
-            const int a = static_cast<int>(sym->second[0]);
-            const Real p = sym->second[1], lo = domain_.min[a], hi = domain_.max[a];
+        if (symmetryPlane_) {
+            const int a = symmetryPlane_->axis;
+            const Real p = symmetryPlane_->position, lo = domain_.min[a], hi = domain_.max[a];
             domain_.min[a] = std::min(lo, 2 * p - hi), domain_.max[a] = std::max(hi, 2 * p - lo);
         }
         const Vec<D> margin = 0.25 * (domain_.max - domain_.min);
@@ -83,17 +90,25 @@ FluidSystem<D>::FluidSystem(const Case& c, const RunControl& control, const Equa
         domain_.max += margin;
     }
     // periodic axes (from sphGenerate): the domain spans exactly the period there
-    if (attributes.count("periodicAxes")) {
-        const auto& axes = attributes["periodicAxes"];
+    if (fluid.has(attributes::periodicAxes)) {
+        const std::vector<Real>& axes = fluid.attribute(attributes::periodicAxes);
+        const std::vector<Real>&lo = fluid.attribute(attributes::periodMin),
+              &hi = fluid.attribute(attributes::periodMax);
+        if (lo.size() != axes.size() || hi.size() != axes.size())
+            fail(c.timePath(start.name).string() +
+                 "/fluid.vtp: periodMin and periodMax need one number per periodic axis");
         for (std::size_t k = 0; k < axes.size(); ++k) {
             const int a = static_cast<int>(axes[k]);
+            if (a < 0 || a >= D)
+                fail(c.timePath(start.name).string() + "/fluid.vtp: periodic axis " + std::to_string(a) +
+                     " is not one of the " + std::to_string(D) + " axes");
             periodic_[a] = true;
-            domain_.min[a] = attributes["periodMin"][k];
-            domain_.max[a] = attributes["periodMax"][k];
+            domain_.min[a] = lo[k];
+            domain_.max[a] = hi[k];
         }
     }
-    attributes["domainMin"] = std::vector<Real>(domain_.min.data(), domain_.min.data() + D);
-    attributes["domainMax"] = std::vector<Real>(domain_.max.data(), domain_.max.data() + D);
+    fluid.setAttribute(attributes::domainMin, std::vector<Real>(domain_.min.data(), domain_.min.data() + D));
+    fluid.setAttribute(attributes::domainMax, std::vector<Real>(domain_.max.data(), domain_.max.data() + D));
 }
 
 template <int D>
@@ -107,9 +122,9 @@ void FluidSystem<D>::buildCells(Real support) {
     solidCells_.resize(solids_.size());
     for (std::size_t k = 0; k < solids_.size(); ++k) {
         ParticleSet& solid = sets_[solids_[k]];
-        const long outside = solidCells_[k].build(grid_, solid.data("position"), solid.size());
+        const long outside = solidCells_[k].build(grid_, solid.data(fields::position), solid.size());
         if (outside >= 0)
-            fail(solid.name() + " particle at " + formatPoint<D>(solid.data("position") + outside * D) +
+            fail(solid.name() + " particle at " + formatPoint<D>(solid.data(fields::position) + outside * D) +
                  " lies outside the domain: enlarge domain in system/controlDict");
         solid.reorder(solidCells_[k].order());
     }
@@ -172,15 +187,15 @@ std::size_t FluidSystem<D>::solidIndex(const std::string& set) const {
 template <int D>
 void FluidSystem<D>::sortIntoCells() {
     ParticleSet& fluid = sets_[fluid_];
-    long outside = fluidCells_.build(grid_, fluid.data("position"), fluid.size());
+    long outside = fluidCells_.build(grid_, fluid.data(fields::position), fluid.size());
     if (outside >= 0 && control_.removeLeaving) {
         removeLeavingParticles();
-        outside = fluidCells_.build(grid_, fluid.data("position"), fluid.size());
+        outside = fluidCells_.build(grid_, fluid.data(fields::position), fluid.size());
     }
     if (outside >= 0) {
         std::ostringstream s;
         s << "blow-up at t = " << time_ << " s (step " << step_ << "): fluid particle at "
-          << formatPoint<D>(fluid.data("position") + outside * D) << " left the domain ["
+          << formatPoint<D>(fluid.data(fields::position) + outside * D) << " left the domain ["
           << formatPoint<D>(domain_.min.data()) << ", " << formatPoint<D>(domain_.max.data())
           << "] (domain in system/controlDict)";
         fail(s.str());
@@ -192,9 +207,9 @@ template <int D>
 void FluidSystem<D>::removeLeavingParticles() {
     ParticleSet& fluid = sets_[fluid_];
     const std::size_t n = fluid.size();
-    const Real* x = fluid.data("position");
-    const Real* m = fluid.data("mass");
-    const Real* v = fluid.data("velocity");
+    const Real* x = fluid.data(fields::position);
+    const Real* m = fluid.data(fields::mass);
+    const Real* v = fluid.data(fields::velocity);
     std::vector<char> keep(n, 1);
     std::size_t removed = 0;
     Real mass = 0;
@@ -213,25 +228,26 @@ void FluidSystem<D>::removeLeavingParticles() {
     if (removed == 0) return;
     if (removed == n) fail("at t = " + formatNumber(time_) + " s every fluid particle has left the domain");
     fluid.keepOnly(keep);
-    auto& a = fluid.attributes();
-    if (!a.count("removedParticles")) a["removedParticles"] = {0}, a["removedMass"] = {0};
-    if (!a.count("removedMomentum")) a["removedMomentum"] = std::vector<Real>(D, 0);  // (older states lack it)
-    a["removedParticles"][0] += removed;
-    a["removedMass"][0] += mass;
-    for (int d = 0; d < D; ++d) a["removedMomentum"][d] += momentum[d];
+    using namespace attributes;
+    if (!fluid.has(removedParticles)) fluid.setAttribute(removedParticles, {0}), fluid.setAttribute(removedMass, {0});
+    if (!fluid.has(removedMomentum))
+        fluid.setAttribute(removedMomentum, std::vector<Real>(D, 0));  // (older states lack it)
+    fluid.attribute(removedParticles)[0] += removed;
+    fluid.attribute(removedMass)[0] += mass;
+    for (int d = 0; d < D; ++d) fluid.attribute(removedMomentum)[d] += momentum[d];
     std::printf(
         "  removed %zu fluid particle(s) leaving the domain at t = %.9g s (mass %.6g kg); in all %.0f, %.6g kg\n",
-        removed, time_, mass, a["removedParticles"][0], a["removedMass"][0]);
+        removed, time_, mass, fluid.attribute(removedParticles)[0], fluid.attribute(removedMass)[0]);
 }
 
 template <int D>
 void FluidSystem<D>::updatePressure() {
     ParticleSet& fluid = sets_[fluid_];
-    Real* rho = fluid.data("density");
-    Real* p = fluid.data("pressure");
+    Real* rho = fluid.data(fields::density);
+    Real* p = fluid.data(fields::pressure);
     const std::size_t n = fluid.size();
     if (eos_.gas()) {
-        const Real* e = fluid.data("internalEnergy");
+        const Real* e = fluid.data(fields::internalEnergy);
         soundSpeed_.resize(n);
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
@@ -271,7 +287,7 @@ std::size_t FluidSystem<D>::pairCount() const {
 template <int D>
 Real FluidSystem<D>::stableTimeStep() const {
     const ParticleSet& fluid = sets_[fluid_];
-    const Real *v = fluid.data("velocity"), *a = fluid.data("acceleration");
+    const Real *v = fluid.data(fields::velocity), *a = fluid.data(fields::acceleration);
     Real v2 = 0, a2 = 0;
     const std::size_t n = fluid.size();
 #pragma omp parallel for reduction(max : v2, a2) schedule(static)
@@ -292,7 +308,7 @@ Real FluidSystem<D>::stableTimeStep() const {
 template <int D>
 void FluidSystem<D>::checkState() const {
     const ParticleSet& fluid = sets_[fluid_];
-    const Real *x = fluid.data("position"), *v = fluid.data("velocity"), *rho = fluid.data("density");
+    const Real *x = fluid.data(fields::position), *v = fluid.data(fields::velocity), *rho = fluid.data(fields::density);
     const Real rhoMax = eos_.rho0 * control_.densityRatio, rhoMin = eos_.rho0 / control_.densityRatio;
     const Real vMax = control_.speedLimit ? *control_.speedLimit : eos_.c0;
     long bad = -1;

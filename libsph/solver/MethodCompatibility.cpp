@@ -8,12 +8,10 @@ namespace sph {
 void checkSchemeChoices(const SchemeSettings& s, const Dictionary& d) {
     const bool continuity = s.density == SchemeSettings::Density::continuity;
     if (s.predictorCorrector()) {
-        if (s.dynamicWalls()) d.error("integrator", "predictorCorrector works with the adami wall boundary only");
         if (!continuity) d.error("integrator", "predictorCorrector integrates the continuity density only");
         if (s.shifting) d.error("shifting", "particle shifting works with the kickDriftKick integrator only");
     }
     if (s.arkode()) {
-        if (s.dynamicWalls()) d.error("integrator", "arkode works with the adami wall boundary only");
         if (!continuity) d.error("integrator", "arkode integrates the continuity density only");
         if (s.shifting) d.error("shifting", "particle shifting works with the kickDriftKick integrator only");
         if (s.damping) d.error("damping", "the damping zone works with the kickDriftKick integrator only");
@@ -38,6 +36,12 @@ void checkCaseChoices(const SchemeSettings& s, const RunControl& control, const 
                  ": 'viscosity': the stress viscosity is for liquids (the energy equation does not carry it)");
     }
     if (t.symmetryPlane && s.arkode()) fail(schemes + ": 'integrator': arkode does not support the symmetry plane");
+}
+
+void checkWallBoundary(const SchemeSettings& s, bool advancedWithDensity, const Dictionary& d) {
+    if (advancedWithDensity && (s.predictorCorrector() || s.arkode()))
+        d.error("integrator",
+                s.integrator + " works with wall boundaries that take their state from the fluid (adami)");
 }
 
 void checkBodyMotion(const SchemeSettings& s, const Dictionary& motion, bool free, bool moves) {

@@ -22,6 +22,10 @@ struct CaseTraits {
 void checkCaseChoices(const SchemeSettings& s, const RunControl& control, const CaseTraits& traits, const Case& c);
 
 //- A body's motion (its constant/bodies entry): free, or moving at all, with the integrator
+//- The wall boundary treatment with the integrator: a treatment with a state of its own
+//  advanced after the density pass needs the integrator that calls it (kickDriftKick)
+void checkWallBoundary(const SchemeSettings& s, bool advancedWithDensity, const Dictionary& sphSchemes);
+
 void checkBodyMotion(const SchemeSettings& s, const Dictionary& motion, bool free, bool moves);
 
 }  // namespace sph

@@ -40,12 +40,13 @@ void RigidBodies<D>::read(const Case& c, FluidSystem<D>& sys, const SymmetryPlan
         freeBodies_[k] = dynamic_cast<FreeBody<D>*>(motions_[k].get());
         checkBodyMotion(scheme, motion, freeBodies_[k] != nullptr, motions_[k] != nullptr);
         if (motions_[k] && motions_[k]->turns()) {
-            auto& attributes = sys.solid(k).attributes();
-            if (!attributes.count("referencePoint") || !attributes.count("displacement"))
+            ParticleSet& solid = sys.solid(k);
+            if (!solid.has(attributes::referencePoint) || !solid.has(attributes::displacement))
                 motion.error(
                     freeBodies_[k] ? "freeMotion" : "rotation",
                     "body '" + name + "' has no referencePoint or displacement: regenerate the case with sphGenerate");
-            attributes.emplace("orientation", unturnedOrientation<D>());  // turned since generation (RigidRotation.hpp)
+            if (!solid.has(attributes::orientation))  // turned since generation (RigidRotation.hpp)
+                solid.setAttribute(attributes::orientation, unturnedOrientation<D>());
         }
         setVelocity(sys, k, sys.time());
     }
@@ -54,7 +55,7 @@ void RigidBodies<D>::read(const Case& c, FluidSystem<D>& sys, const SymmetryPlan
 template <int D>
 int RigidBodies<D>::halvedAxis(const ParticleSet& body, const SymmetryPlaneBoundary<D>& symmetry, Real dx) {
     if (symmetry.axis() < 0) return -1;
-    const Real* x = body.data("position");
+    const Real* x = body.data(fields::position);
     for (std::size_t i = 0; i < body.size(); ++i)
         if (x[i * D + symmetry.axis()] - symmetry.position() < dx) return symmetry.axis();
     return -1;
@@ -66,19 +67,20 @@ void RigidBodies<D>::setVelocity(FluidSystem<D>& sys, std::size_t k, Real t) {
     ParticleSet& set = sys.solid(k);
     const Vec<D> v = motions_[k]->velocity(t);
     bodyAcceleration_[k] = motions_[k]->acceleration(t);
+    const auto x = set.vectors<D>(fields::position);
+    const auto velocity = set.vectors<D>(fields::velocity);
     if (!motions_[k]->turns()) {
-        for (std::size_t i = 0; i < set.size(); ++i)
-            set.vec<D>("velocity", i) = motions_[k]->velocityAt(set.vec<D>("position", i), t);
+        for (std::size_t i = 0; i < set.size(); ++i) velocity[i] = motions_[k]->velocityAt(x[i], t);
         particleAcceleration_[k].clear();
         return;
     }
     // v_i = V + omega x r_i,  a_i = A + alpha x r_i + omega x (omega x r_i)  (r_i from the reference point)
-    const Vec<D> ref = Eigen::Map<const Vec<D>>(set.attributes().at("referencePoint").data());
+    const Vec<D> ref = set.vectorAttribute<D>(attributes::referencePoint);
     const AxialVector<D> omega = motions_[k]->angularVelocity(t), alpha = motions_[k]->angularAcceleration(t);
     particleAcceleration_[k].resize(set.size() * D);
     for (std::size_t i = 0; i < set.size(); ++i) {
-        const Vec<D> r = set.vec<D>("position", i) - ref;
-        set.vec<D>("velocity", i) = v + cross<D>(omega, r);
+        const Vec<D> r = x[i] - ref;
+        velocity[i] = v + cross<D>(omega, r);
         Eigen::Map<Vec<D>>(particleAcceleration_[k].data() + i * D) =
             bodyAcceleration_[k] + turningAcceleration<D>(omega, alpha, r);
     }
@@ -89,26 +91,25 @@ void RigidBodies<D>::move(FluidSystem<D>& sys, Real dt) {
     for (std::size_t k = 0; k < sys.solidCount(); ++k) {
         if (!motions_[k] || !motions_[k]->translates()) continue;
         ParticleSet& set = sys.solid(k);
-        Real* x = set.data("position");
+        Real* x = set.data(fields::position);
         if (freeBodies_[k]) freeBodies_[k]->advance(sys.time(), sys.time() + dt);
         const Vec<D> moved = motions_[k]->displacement(sys.time(), sys.time() + dt);
         for (std::size_t i = 0; i < set.size(); ++i)
             for (int d = 0; d < D; ++d) x[i * D + d] += moved[d];
         // a rigid translation of the reference point and of the body as a whole
-        for (const char* point : {"referencePoint", "displacement"})
-            if (auto ref = set.attributes().find(point); ref != set.attributes().end() && set.size() > 0)
-                for (int d = 0; d < D; ++d) ref->second[d] += moved[d];
+        for (const AttributeName& point : {attributes::referencePoint, attributes::displacement})
+            if (set.has(point) && set.size() > 0)
+                for (int d = 0; d < D; ++d) set.attribute(point)[d] += moved[d];
         if (motions_[k]->turns()) {  // then the turn about the moved reference point
             const Rotation<D> R = motions_[k]->turn(sys.time(), sys.time() + dt);
-            const Vec<D> ref = Eigen::Map<const Vec<D>>(set.attributes().at("referencePoint").data());
-            Real* n = set.data("normal");
+            const Vec<D> ref = set.vectorAttribute<D>(attributes::referencePoint);
+            Real* n = set.data(fields::normal);
             for (std::size_t i = 0; i < set.size(); ++i) {
                 const Vec<D> r = Eigen::Map<const Vec<D>>(x + i * D) - ref, m = Eigen::Map<const Vec<D>>(n + i * D);
                 Eigen::Map<Vec<D>>(x + i * D) = ref + R * r;
                 Eigen::Map<Vec<D>>(n + i * D) = R * m;
             }
-            auto& orientation = set.attributes()["orientation"];
-            orientation = turnedOrientation<D>(orientation, R);
+            set.setAttribute(attributes::orientation, turnedOrientation<D>(set.attribute(attributes::orientation), R));
         }
         const long outside = sys.solidCells(k).build(sys.grid(), x, set.size());
         if (outside >= 0)
@@ -145,7 +146,7 @@ template <int D>
 void RigidBodies<D>::startRecords(const Case& c, FluidSystem<D>& sys, const Loads& loadsOn) {
     for (std::size_t k = 0; k < sys.solidCount(); ++k)
         if (FreeBody<D>* body = freeBodies_[k]) {
-            if (!sys.solid(k).attributes().count("fluidForce"))
+            if (!sys.solid(k).has(attributes::fluidForce))
                 updateFreeBodyLoads(k, loadsOn);  // a fresh start; a restart has them
             body->storeState(sys.solid(k));
             body->openRecord(openTable(

@@ -25,9 +25,9 @@ namespace sph {
 
 namespace {
 
-void ensureField(ParticleSet& set, const std::string& name, const std::string& unit, int components, bool& present) {
-    present = set.hasField(name);
-    if (!present) set.addField(name, unit, components);
+void ensureField(ParticleSet& set, const FieldName& field, bool& present) {
+    present = set.hasField(field);
+    if (!present) set.addField(field);
 }
 
 }  // namespace
@@ -50,24 +50,21 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     ParticleSet& fluid = sys_.fluid();
     const std::string start = c.timePath(sys_.startName()).string();
     bool haveAcceleration = true, present = true;
-    ensureField(fluid, "acceleration", "m/s^2", D, haveAcceleration);
-    ensureField(fluid, "densityRate", "kg/(m^3 s)", 1, present);
+    ensureField(fluid, fields::acceleration, haveAcceleration);
+    ensureField(fluid, fields::densityRate, present);
     if (eos_.gas()) {
-        if (!fluid.hasField("internalEnergy"))
+        if (!fluid.hasField(fields::internalEnergy))
             fail(start +
                  "/fluid.vtp has no internalEnergy, which the idealGas equation of "
                  "state needs: regenerate with sphGenerate");
-        ensureField(fluid, "energyRate", "W/kg", 1, present);
-        ensureField(fluid, "energyRateOfAcceleration", "W s^2/(kg m)", 1, present);
+        ensureField(fluid, fields::energyRate, present);
+        ensureField(fluid, fields::energyRateOfAcceleration, present);
         haveAcceleration = haveAcceleration && present;
     }
-    auto& attributes = fluid.attributes();
-    const auto sym = attributes.find("symmetryPlane");
-    const bool halved = sym != attributes.end() && sym->second.size() == 2;
-    checkCaseChoices(scheme_, control_, {eos_.gas(), sys_.solidCount() > 0, halved}, c);
-    if (halved)
-        symmetry_ = SymmetryPlaneBoundary<D>(static_cast<int>(sym->second[0]), sym->second[1],
-                                             kernelSupport(scheme_.kernel) * sys_.h());
+    const auto& plane = sys_.symmetryPlane();
+    checkCaseChoices(scheme_, control_, {eos_.gas(), sys_.solidCount() > 0, plane.has_value()}, c);
+    if (plane)
+        symmetry_ = SymmetryPlaneBoundary<D>(plane->axis, plane->position, kernelSupport(scheme_.kernel) * sys_.h());
     bodies_.read(c, sys_, symmetry_, gravity_, scheme_);
     if (scheme_.damping)
         damping_ = DampingZone<D>::setUp(
@@ -76,8 +73,16 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     warnOfReflections(sys_.periodic(), log);
     sys_.buildCells(kernelSupport(scheme_.kernel) * sys_.h());
     for (std::size_t k = 0; k < sys_.solidCount(); ++k)
-        viscousVelocity_.emplace_back(sys_.solid(k).field("velocity").values);
-    bindScheme();
+        viscousVelocity_.emplace_back(sys_.solid(k).field(fields::velocity).values);
+    {
+        const Dictionary schemes = Dictionary::read(case_.system("sphSchemes"), "sphSchemes");
+        const Dictionary entry = schemes.subDict("wallBoundary");
+        walls_ = WallBoundarySelector<D>::New(entry, "type", entry, scheme_.kernel);
+        checkWallBoundary(scheme_, walls_->advancedWithDensity(), schemes);
+    }
+    passes_ = FluidScheme<D>(scheme_, eos_, nu_, sys_.h(), gravity_.norm());
+    scheme_.shift.inverseWdx = 1 / passes_.W(sys_.dx());
+    scheme_.shift.surfaceDivergence = scheme_.surfaceDivergence ? *scheme_.surfaceDivergence : 0.75 * D;
 
     if (control_.nThreads > 0) omp_set_num_threads(control_.nThreads);
     sortIntoCells();
@@ -85,14 +90,14 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     buildMirrors();
     if (!haveAcceleration) {
         std::vector<Real> unused(fluid.size());
-        if (!scheme_.predictorCorrector()) std::swap(unused, fluid.field("densityRate").values);
+        if (!scheme_.predictorCorrector()) std::swap(unused, fluid.field(fields::densityRate).values);
         evaluateDensityRate();  // finds the neighbours; kickDriftKick does not apply the rate
-        if (!scheme_.predictorCorrector()) std::swap(unused, fluid.field("densityRate").values);
+        if (!scheme_.predictorCorrector()) std::swap(unused, fluid.field(fields::densityRate).values);
         evaluateAcceleration();
     }
     integrator_ = IntegratorSelector<D>::New(Dictionary::read(c.system("sphSchemes"), "sphSchemes"), "integrator",
                                              *this, {scheme_.arkodeRelativeTolerance, sys_.dx(), eos_.c0, eos_.rho0});
-    bodies_.startRecords(c, sys_, solidLoads_);
+    bodies_.startRecords(c, sys_, loads());
     functions_ = makeFunctionObjects<D>(c, sys_.startName(), *this);
     if (log) printHeader(sys_.startName());
 }
@@ -103,14 +108,14 @@ void Simulation<D>::ratesOf(const FluidArrays<D>& f, Real* densityRate, Real* ac
     prepareDensityGradient(in);
     if (sys_.neighbours().fluidCount.size() != f.n) sys_.neighbours().resize(f.n, sys_.neighbours().capacity);
     while (true) {
-        densityRate_(in, densityRate, sys_.neighbours(), nullptr);  // (arkode: no shifting)
+        passes_.densityRate(in, densityRate, sys_.neighbours(), nullptr);  // (arkode: no shifting)
         if (!sys_.neighbours().overflow) break;
         sys_.neighbours().resize(f.n, sys_.neighbours().capacity * 3 / 2 + 1);
     }
     const WallFluid<D> walls = wallFluid(f);
     for (std::size_t k = 0; k < sys_.solidCount(); ++k)
         walls_->beforeAcceleration(walls, sys_.solidCells(k).cellOfParticle(), solidArrays(k));
-    acceleration_(in, sys_.neighbours(), acceleration, nullptr);
+    passes_.acceleration(in, sys_.neighbours(), acceleration, nullptr);
 }
 
 template <int D>
@@ -120,7 +125,7 @@ SolidLoads<D> Simulation<D>::solidLoads(const std::string& set) const {
             "the forces function object needs the fluid in cell order (the kickDriftKick or predictorCorrector integrator)");
 
     for (std::size_t k = 0; k < sys_.solidCount(); ++k)
-        if (sys_.solid(k).name() == set) return solidLoads_(k, referencePoint(set));
+        if (sys_.solid(k).name() == set) return loadsOn(k, referencePoint(set));
     fail("no wall or body set '" + set + "'");
 }
 
@@ -130,7 +135,7 @@ void Simulation<D>::forFluidNear(const Vec<D>& x, F&& f) const {
     const Real support2 = std::pow(kernelSupport(scheme_.kernel) * sys_.h(), 2);
     const long cell = sys_.grid().cellOf(x.data());
     if (cell < 0) return;
-    const Real* px = sys_.fluid().data("position");
+    const Real* px = sys_.fluid().data(fields::position);
     // with arkode the fluid keeps its order and the cells index it through order()
     const Label* order = integrator_->keepsStoredOrder() ? sys_.fluidCells().order().data() : nullptr;
     forNeighbourRanges<D>(sys_.grid(), sys_.fluidCells().start(), cell, [&](Label begin, Label end) {
@@ -154,12 +159,12 @@ template <int D>
 Real Simulation<D>::interpolate(const std::string& name, int component, const Vec<D>& x) const {
     const ParticleSet& fluid = sys_.fluid();
     const Field& field = fluid.field(name);
-    const Real *m = fluid.data("mass"), *rho = fluid.data("density");
+    const Real *m = fluid.data(fields::mass), *rho = fluid.data(fields::density);
     // a vector's component normal to the symmetry plane changes sign in the mirror image
     const bool odd = field.components == D && component == symmetry_.axis();
     Real sum = 0, weight = 0;
     forFluidNear(x, [&](Label j, const Vec<D>& r, bool mirrored) {
-        const Real w = kernelW_(r.norm()) * m[j] / rho[j];
+        const Real w = passes_.W(r.norm()) * m[j] / rho[j];
         sum += w * (mirrored && odd ? -1 : 1) * field.values[j * field.components + component];
         weight += w;
     });
@@ -176,10 +181,10 @@ typename SimulationState<D>::SurfaceSample Simulation<D>::sampleSurface(const st
                                     x - referencePoint(set));
     const Vec<D> g = gravity_ + bodyForce_ - a;
     const ParticleSet& fluid = sys_.fluid();
-    const Real *m = fluid.data("mass"), *rho = fluid.data("density"), *p = fluid.data("pressure");
+    const Real *m = fluid.data(fields::mass), *rho = fluid.data(fields::density), *p = fluid.data(fields::pressure);
     Real sumW = 0, sumPW = 0, sumVW = 0;
     forFluidNear(x, [&](Label j, const Vec<D>& r, bool) {
-        const Real W = kernelW_(r.norm());
+        const Real W = passes_.W(r.norm());
         sumW += W;
         sumPW += (p[j] + rho[j] * g.dot(r)) * W;
         sumVW += m[j] / rho[j] * W;
@@ -218,10 +223,7 @@ void Simulation<D>::printHeader(const std::string& startName) const {
     if (!eos_.gas())
         std::printf("Liquid: pressure floor (cavitation) %s; walls: %s\n",
                     eos_.hasFloor() ? (formatNumber(eos_.minimumPressure) + " Pa").c_str() : "none",
-                    scheme_.dynamicWalls() ? "dynamic boundary particles"
-                    : scheme_.wallImpact
-                        ? "adami, contact with the water-hammer pressure of an approach (impact acoustic)"
-                        : "adami (impact none)");
+                    walls_->describe().c_str());
     if (scheme_.shifting)
         std::printf("Particle shifting: fickian, coefficient %g, at most %g dx a step, free surface where div r < %g\n",
                     scheme_.shift.coefficient, scheme_.shift.maxShift, scheme_.shift.surfaceDivergence);
@@ -236,11 +238,11 @@ void Simulation<D>::printHeader(const std::string& startName) const {
 template <int D>
 FluidArrays<D> Simulation<D>::fluidArrays() {
     ParticleSet& fluid = sys_.fluid();
-    return FluidArrays<D>{fluid.data("position"),
-                          fluid.data("velocity"),
-                          fluid.data("density"),
-                          fluid.data("pressure"),
-                          fluid.data("mass"),
+    return FluidArrays<D>{fluid.data(fields::position),
+                          fluid.data(fields::velocity),
+                          fluid.data(fields::density),
+                          fluid.data(fields::pressure),
+                          fluid.data(fields::mass),
                           fluid.size(),
                           eos_.gas() ? sys_.soundSpeed().data() : nullptr};
 }
@@ -261,7 +263,7 @@ RatesInput<D> Simulation<D>::ratesInput(const FluidArrays<D>& f) {
                      gravity_.norm() > 0 ? Vec<D>(-gravity_.normalized()) : Vec<D>::Zero(),
                      sys_.h(),
                      scheme_.artificial(),
-                     artificial_,
+                     passes_.artificial(),
                      LaminarViscosity{nu_, sys_.h()},
                      ViscousStress{nu_}};
     if (scheme_.stress()) in.shearRate = shearRate_.data();
@@ -272,10 +274,10 @@ RatesInput<D> Simulation<D>::ratesInput(const FluidArrays<D>& f) {
         // the sliding part); the viscous terms see the sliding velocity
         const bool slides = bodies_.slides(k);
         if (slides && restingVelocity_.size() < solid.size() * D) restingVelocity_.assign(solid.size() * D, 0);
-        in.solids.push_back({&sys_.solidCells(k).start(), solid.data("position"),
-                             slides ? restingVelocity_.data() : solid.data("velocity"), solid.data("density"),
-                             solid.data("pressure"), solid.data("mass"), viscousVelocity_[k].data(), scheme_.noSlip,
-                             solid.data("normal")});
+        in.solids.push_back({&sys_.solidCells(k).start(), solid.data(fields::position),
+                             slides ? restingVelocity_.data() : solid.data(fields::velocity),
+                             solid.data(fields::density), solid.data(fields::pressure), solid.data(fields::mass),
+                             viscousVelocity_[k].data(), scheme_.noSlip, solid.data(fields::normal)});
     }
     for (const Mirror& m : symmetry_.mirrors())
         in.solids.push_back({&m.cells.start(), m.x.data(), m.v.data(), m.rho.data(), m.p.data(), m.m.data(),
@@ -305,7 +307,7 @@ template <int D>
 void Simulation<D>::prepareDensityGradient(RatesInput<D>& in) {
     if (scheme_.diffusion != DensityDiffusionType::antuono) return;
     renormalisedGradient_.resize(in.fluid.n * D);
-    densityGradient_(in, renormalisedGradient_.data());
+    passes_.densityGradient(in, renormalisedGradient_.data());
     in.densityGradient = renormalisedGradient_.data();
 }
 
@@ -320,10 +322,10 @@ void Simulation<D>::evaluateDensityRate() {
     const ShiftSums<D>* shift = scheme_.shifting ? &shiftSums : nullptr;
     while (true) {
         if (scheme_.density == Density::continuity) {
-            densityRate_(in, sys_.fluid().data("densityRate"), sys_.neighbours(), shift);
+            passes_.densityRate(in, sys_.fluid().data(fields::densityRate), sys_.neighbours(), shift);
         } else {
             summedDensity_.resize(n);
-            densitySum_(ratesInput(), false, summedDensity_.data(), sys_.neighbours(), shift);
+            passes_.densitySum(ratesInput(), false, summedDensity_.data(), sys_.neighbours(), shift);
         }
         if (!sys_.neighbours().overflow) break;
         sys_.neighbours().resize(n, sys_.neighbours().capacity * 3 / 2 + 1);
@@ -339,13 +341,13 @@ void Simulation<D>::advanceDensity(Real dt) {
             walls_->afterDensity(f, sys_.solidCells(k).cellOfParticle(), solidArrays(k), dt);
     }
     if (scheme_.density == SchemeSettings::Density::continuity) {
-        const Real* drho = fluid.data("densityRate");
-        Real* rho = fluid.data("density");
+        const Real* drho = fluid.data(fields::densityRate);
+        Real* rho = fluid.data(fields::density);
         const std::size_t n = fluid.size();
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) rho[i] += dt * drho[i];
     } else {
-        std::copy(summedDensity_.begin(), summedDensity_.end(), fluid.field("density").values.begin());
+        std::copy(summedDensity_.begin(), summedDensity_.end(), fluid.field(fields::density).values.begin());
     }
 }
 
@@ -370,11 +372,11 @@ void Simulation<D>::evaluateAcceleration() {
         computeShearRate<D>(in, sys_.neighbours(), shearRate_.data());
     }
     double t1 = wallSeconds();
-    acceleration_(in, sys_.neighbours(), sys_.fluid().data("acceleration"),
-                  eos_.gas() ? sys_.fluid().data("energyRate") : nullptr);
+    passes_.acceleration(in, sys_.neighbours(), sys_.fluid().data(fields::acceleration),
+                         eos_.gas() ? sys_.fluid().data(fields::energyRate) : nullptr);
     if (eos_.gas())
-        energyRateOf_(in, sys_.neighbours(), sys_.fluid().data("acceleration"),
-                      sys_.fluid().data("energyRateOfAcceleration"));
+        passes_.energyRateOf(in, sys_.neighbours(), sys_.fluid().data(fields::acceleration),
+                             sys_.fluid().data(fields::energyRateOfAcceleration));
     log_.times.wallPressure += t1 - t0;
     log_.times.acceleration += wallSeconds() - t1;
 }
@@ -383,8 +385,8 @@ template <int D>
 void Simulation<D>::kickEnergy(Real dt) {
     if (!eos_.gas()) return;
     ParticleSet& fluid = sys_.fluid();
-    Real* e = fluid.data("internalEnergy");
-    const Real *de = fluid.data("energyRate"), *deA = fluid.data("energyRateOfAcceleration");
+    Real* e = fluid.data(fields::internalEnergy);
+    const Real *de = fluid.data(fields::energyRate), *deA = fluid.data(fields::energyRateOfAcceleration);
     const std::size_t n = fluid.size();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) e[i] += dt * (de[i] + 0.5 * dt * deA[i]);
@@ -396,8 +398,8 @@ void Simulation<D>::finishStep(Real dt) {
         damping_.damp(dt, sys_.fluid(), eos_, gravity_);
         updatePressure();
     }
-    bodies_.updateFreeBodyLoads(
-        sys_, solidLoads_);  // for the next step (before the shift: the state the walls' pressure is of)
+    bodies_.updateFreeBodyLoads(sys_,
+                                loads());  // for the next step (before the shift: the state the walls' pressure is of)
     if (scheme_.shifting) {
         shiftParticles(dt);
         updatePressure();
@@ -412,7 +414,7 @@ template <int D>
 void Simulation<D>::shiftParticles(Real dt) {
     ParticleSet& fluid = sys_.fluid();
     const std::size_t n = fluid.size();
-    Real *x = fluid.data("position"), *v = fluid.data("velocity"), *rho = fluid.data("density");
+    Real *x = fluid.data(fields::position), *v = fluid.data(fields::velocity), *rho = fluid.data(fields::density);
     Real v2 = 0;
 #pragma omp parallel for reduction(max : v2) schedule(static)
     for (std::size_t i = 0; i < n; ++i) v2 = std::max(v2, Eigen::Map<const Vec<D>>(v + i * D).squaredNorm());
@@ -484,10 +486,11 @@ int Simulation<D>::run() {
     }
     log_.end(sys_.step());
     if (control_.removeLeaving) {
-        const auto& a = sys_.fluid().attributes();
-        const bool any = a.count("removedParticles") != 0;
+        const ParticleSet& fluid = sys_.fluid();
+        const bool any = fluid.has(attributes::removedParticles);
         std::printf("Removed (leavingDomain remove): %.0f fluid particles, %.6g kg, since generation; %zu remain\n",
-                    any ? a.at("removedParticles")[0] : 0.0, any ? a.at("removedMass")[0] : 0.0, sys_.fluid().size());
+                    any ? fluid.attribute(attributes::removedParticles)[0] : 0.0,
+                    any ? fluid.attribute(attributes::removedMass)[0] : 0.0, fluid.size());
     }
     std::printf("Neighbours per fluid particle (fluid and solid, last step): %.1f\n",
                 static_cast<double>(pairCount()) / std::max<std::size_t>(1, sys_.fluid().size()));

@@ -5,7 +5,7 @@
 //     writeInterval. The step itself is the integrator's (integrators/Integrator.hpp: one
 //     class per integrator, chosen by sphSchemes `integrator`), composed from the operations
 //     this class provides (StepOperations): the sort, the two neighbour passes (bound once to
-//     the scheme's kernel and variants, SchemeBinding.cpp), the bodies, and what every step
+//     the scheme's kernel and variants, solver/FluidScheme.hpp), the bodies, and what every step
 //     ends with:
 //       damp     the absorbing layer along the walls, when on (boundaries/DampingZone.hpp)
 //       loads    the fluid's force on the free bodies, for the next step
@@ -15,9 +15,10 @@
 //     The fluid's acceleration is part of the written state, so a run restarted from a
 //     written time continues exactly as the uninterrupted run.
 //     Parts: FluidSystem (the particles, cells, neighbour lists and clock; sorting,
-//     pressure, time step, checks), the integrator, SymmetryPlaneBoundary (mirror images),
-//     DampingZone. Files: Simulation.cpp (set-up, passes, the run loop), SimulationBodies.cpp
-//     (moving and free bodies), SchemeBinding.cpp (the passes bound).
+//     pressure, time step, checks), FluidScheme (the passes bound), the integrator,
+//     WallBoundary, RigidBodies, SymmetryPlaneBoundary (mirror images), DampingZone, RunLog.
+//     Files: Simulation.cpp (set-up, passes, the run loop), SimulationBodies.cpp (moving and
+//     free bodies, the loads on them).
 
 #include "bodies/BodyMotion.hpp"
 #include "bodies/FreeBody.hpp"
@@ -31,6 +32,7 @@
 #include "particles/ParticleSet.hpp"
 #include "physics/EquationOfState.hpp"
 #include "solver/FluidRates.hpp"
+#include "solver/FluidScheme.hpp"
 #include "solver/FluidSystem.hpp"
 #include "solver/RigidBodies.hpp"
 #include "solver/RunLog.hpp"
@@ -97,7 +99,6 @@ private:
         sys_.checkState();
     }
 
-    void bindScheme();  // SchemeBinding.cpp
     SolidArrays<D> solidArrays(std::size_t solid);
     void sortIntoCells() { sys_.sortIntoCells(); }
     //- The fluid's state as the passes read it
@@ -149,30 +150,26 @@ private:
     //- Warn when a pressure wave from a moving body can come back from a wall before endTime
     void warnOfReflections(const std::array<bool, D>& periodic, bool log) const;
     void moveBodies(Real dt) override { bodies_.move(sys_, dt); }
-    std::function<void(const RatesInput<D>&, Real*, NeighbourList<D>&, const ShiftSums<D>*)> densityRate_;
-    std::function<void(const RatesInput<D>&, bool, Real*, NeighbourList<D>&, const ShiftSums<D>*)> densitySum_;
+    FluidScheme<D> passes_;  // the scheme's passes, bound to its kernel and variants
     std::vector<Real> summedDensity_;
-    std::function<void(const RatesInput<D>&, Real*)> densityGradient_;
     std::vector<Real> renormalisedGradient_;  // antuono diffusion
     //- The renormalised density gradient, when the diffusion needs it
     void prepareDensityGradient(RatesInput<D>& in);
     std::unique_ptr<Integrator<D>> integrator_;
-    std::function<void(const RatesInput<D>&, const NeighbourList<D>&, Real*, Real*)> acceleration_;
     std::vector<Real> wallNormal_, wallNormalVelocity_;  // q n and v . n of each fluid particle (RatesInput)
-    WallImpact wallImpact() const { return {scheme_.wallImpact ? eos_.c0 : Real(0), sys_.dx()}; }
-    // a gas: the energy equation's pair sum with the acceleration in place of the velocity
-    std::function<void(const RatesInput<D>&, const NeighbourList<D>&, const Real*, Real*)> energyRateOf_;
-    //- The fluid's loads on solid set k, the moment about reference
-    std::function<SolidLoads<D>(std::size_t solid, const Vec<D>& reference)> solidLoads_;
+    WallImpact wallImpact() const { return {walls_->contact() ? eos_.c0 : Real(0), sys_.dx()}; }
+    //- The fluid's loads on solid set k (with the fluid's mirror image), the moment about reference
+    SolidLoads<D> loadsOn(std::size_t k, const Vec<D>& reference) const;
+    typename RigidBodies<D>::Loads loads() const {
+        return [this](std::size_t k, const Vec<D>& reference) { return loadsOn(k, reference); };
+    }
     std::vector<ParticleShifting::Sums<D>> shiftSums_;  // gathered by the density pass, when shifting
     std::vector<Real> shiftVector_, shiftVelocity_, shiftDensity_;
-    std::function<Real(Real)> kernelW_;
     std::vector<std::unique_ptr<FunctionObject<D>>> functions_;
     void evaluateDensityRate() override;
     std::unique_ptr<WallBoundary<D>> walls_;  // the wall boundary treatment (sphSchemes wallBoundary)
     //- The fluid as the wall boundary sees it (with its mirror image)
     WallFluid<D> wallFluid(const FluidArrays<D>& f) const;
-    ArtificialViscosity artificial_;
 
     RunLog log_;  // the progress lines, the end summary, the phase times
 };

@@ -26,23 +26,25 @@ void Simulation<D>::warnOfReflections(const std::array<bool, D>& periodic, bool 
     // more slowly than sound, so waves it sends later come back later still
     const ParticleSet& fluid = sys_.fluid();
     if (fluid.size() == 0 || eos_.gas()) return;
-    BoundBox<D> water{fluid.vec<D>("position", 0), fluid.vec<D>("position", 0)};
+    const auto xf = fluid.vectors<D>(fields::position);
+    BoundBox<D> water{xf[0], xf[0]};
     for (std::size_t i = 0; i < fluid.size(); ++i) {
-        water.min = water.min.cwiseMin(fluid.vec<D>("position", i));
-        water.max = water.max.cwiseMax(fluid.vec<D>("position", i));
+        water.min = water.min.cwiseMin(xf[i]);
+        water.max = water.max.cwiseMax(xf[i]);
     }
     for (std::size_t k = 0; k < sys_.solidCount(); ++k) {
         const ParticleSet& body = sys_.solid(k);
         if (!bodies_.motion(k) || !bodies_.motion(k)->translates() || body.size() == 0) continue;
         // the source: the body's part in the water, or its lowest part when it is above it
+        const auto x = body.vectors<D>(fields::position);
         Real lowest = HUGE_VAL;
-        for (std::size_t i = 0; i < body.size(); ++i) lowest = std::min(lowest, body.vec<D>("position", i)[D - 1]);
+        for (std::size_t i = 0; i < body.size(); ++i) lowest = std::min(lowest, x[i][D - 1]);
         const Real level = std::max(lowest, water.max[D - 1]) + kernelSupport(scheme_.kernel) * sys_.h();
         BoundBox<D> box{Vec<D>::Constant(HUGE_VAL), Vec<D>::Constant(-HUGE_VAL)};
         for (std::size_t i = 0; i < body.size(); ++i)
-            if (body.vec<D>("position", i)[D - 1] <= level) {
-                box.min = box.min.cwiseMin(body.vec<D>("position", i));
-                box.max = box.max.cwiseMax(body.vec<D>("position", i));
+            if (x[i][D - 1] <= level) {
+                box.min = box.min.cwiseMin(x[i]);
+                box.max = box.max.cwiseMax(x[i]);
             }
         Real nearest = HUGE_VAL;
         for (int a = 0; a < D; ++a) {
@@ -73,26 +75,77 @@ void Simulation<D>::warnOfReflections(const std::array<bool, D>& periodic, bool 
 template <int D>
 std::vector<Real> Simulation<D>::orientation(const std::string& set) const {
     const ParticleSet& solid = sys_.solid(solidIndex(set));
-    const auto turned = solid.attributes().find("orientation");
-    return turned == solid.attributes().end() ? unturnedOrientation<D>() : turned->second;
+    return solid.has(attributes::orientation) ? solid.attribute(attributes::orientation) : unturnedOrientation<D>();
 }
 
 template <int D>
 Vec<D> Simulation<D>::referencePoint(const std::string& set) const {
     const ParticleSet& solid = sys_.solid(solidIndex(set));
-    const auto ref = solid.attributes().find("referencePoint");
-    if (ref == solid.attributes().end() || ref->second.size() != D) return Vec<D>::Zero();
-    return Eigen::Map<const Vec<D>>(ref->second.data());
+    return solid.has(attributes::referencePoint) ? solid.vectorAttribute<D>(attributes::referencePoint)
+                                                 : Vec<D>::Zero();
 }
 
 template <int D>
 Vec<D> Simulation<D>::displacement(const std::string& set) const {
     const ParticleSet& solid = sys_.solid(solidIndex(set));
     if (solid.kind() != SetKind::body) return Vec<D>::Zero();
-    const auto moved = solid.attributes().find("displacement");
-    if (moved == solid.attributes().end() || moved->second.size() != D)
-        fail("body '" + set + "' has no displacement attribute: regenerate the case with sphGenerate");
-    return Eigen::Map<const Vec<D>>(moved->second.data());
+    return solid.vectorAttribute<D>(attributes::displacement);
+}
+
+template <int D>
+SolidArrays<D> Simulation<D>::solidArrays(std::size_t k) {
+    ParticleSet& solid = sys_.solid(k);
+    return SolidArrays<D>{solid.data(fields::position), solid.data(fields::velocity),    solid.data(fields::density),
+                          solid.data(fields::pressure), viscousVelocity_[k].data(),      solid.size(),
+                          bodies_.acceleration(k),      bodies_.particleAcceleration(k), solid.data(fields::normal)};
+}
+
+template <int D>
+WallFluid<D> Simulation<D>::wallFluid(const FluidArrays<D>& f) const {
+    WallFluid<D> w{&sys_.grid(), &sys_.fluidCells().start(), f, Vec<D>(gravity_ + bodyForce_), sys_.h(), &eos_};
+    // with the fluid's mirror image across the symmetry plane (its state refreshed first)
+    if (const Mirror* mirror = fluidImage()) w.imageView = mirror->fluid(), w.hasImage = true;
+    return w;
+}
+
+template <int D>
+SolidLoads<D> Simulation<D>::loadsOn(std::size_t k, const Vec<D>& reference) const {
+    const ParticleSet& fluid = sys_.fluid();
+    const ParticleSet& solid = sys_.solid(k);
+    const FluidArrays<D> f{fluid.data(fields::position), fluid.data(fields::velocity), fluid.data(fields::density),
+                           fluid.data(fields::pressure), fluid.data(fields::mass),     fluid.size()};
+    // (with arkode the fluid is not in cell order: Simulation::solidLoads refuses)
+    const SolidArrays<D> s = const_cast<Simulation*>(this)->solidArrays(k);  // (the loads only read it)
+    const WallImpact impact = wallImpact();
+    // the fluid particles' wall normals of the last acceleration pass (WallImpact.hpp)
+    const bool normals = impact.on() && wallNormal_.size() == fluid.size() * D;
+    SolidLoads<D> loads = passes_.solidLoads(
+        {sys_.grid(), sys_.fluidCells().start(), f, sys_.solidCells(k).cellOfParticle(), s, solid.data(fields::mass),
+         reference, impact, normals ? wallNormal_.data() : nullptr, normals ? wallNormalVelocity_.data() : nullptr});
+    // a set the symmetry plane cuts also feels the fluid's mirror image across it
+    // (the image's pressure and density are those of the step's acceleration pass)
+    if (const Mirror* mirror = fluidImage()) {
+        const FluidNeighbours<D> image = mirror->fluid();
+        // the image's contact: its particles' q n mirrored, v . n as theirs
+        std::vector<Real> imageNormal, imageNormalVelocity;
+        if (normals) {
+            imageNormal.resize(mirror->of.size() * D);
+            imageNormalVelocity.resize(mirror->of.size());
+            for (std::size_t q = 0; q < mirror->of.size(); ++q) {
+                for (int d = 0; d < D; ++d)
+                    imageNormal[q * D + d] = (d == symmetry_.axis() ? -1 : 1) * wallNormal_[mirror->of[q] * D + d];
+                imageNormalVelocity[q] = wallNormalVelocity_[mirror->of[q]];
+            }
+        }
+        const SolidLoads<D> fromImage =
+            passes_.solidLoads({sys_.grid(), *image.start, image.arrays, sys_.solidCells(k).cellOfParticle(), s,
+                                solid.data(fields::mass), reference, impact, normals ? imageNormal.data() : nullptr,
+                                normals ? imageNormalVelocity.data() : nullptr});
+        loads.pressureForce += fromImage.pressureForce;
+        loads.viscousForce += fromImage.viscousForce;
+        loads.moment += fromImage.moment;
+    }
+    return loads;
 }
 
 // members defined here, for the dimensions Simulation.cpp instantiates the class for
@@ -100,7 +153,10 @@ Vec<D> Simulation<D>::displacement(const std::string& set) const {
     template void Simulation<D>::warnOfReflections(const std::array<bool, D>&, bool) const; \
     template std::vector<Real> Simulation<D>::orientation(const std::string&) const;        \
     template Vec<D> Simulation<D>::referencePoint(const std::string&) const;                \
-    template Vec<D> Simulation<D>::displacement(const std::string&) const;
+    template Vec<D> Simulation<D>::displacement(const std::string&) const;                  \
+    template SolidArrays<D> Simulation<D>::solidArrays(std::size_t);                        \
+    template WallFluid<D> Simulation<D>::wallFluid(const FluidArrays<D>&) const;            \
+    template SolidLoads<D> Simulation<D>::loadsOn(std::size_t, const Vec<D>&) const;
 SPH_SIMULATION_BODIES(1)
 SPH_SIMULATION_BODIES(2)
 SPH_SIMULATION_BODIES(3)

@@ -43,9 +43,6 @@ SchemeSettings SchemeSettings::read(const Case& c) {
         if (damping.has("rate")) s.dampingRate = damping.scalar("rate");
     }
     s.noSlip = d.subDict("wallBoundary").word("slip") == "noSlip";
-    s.walls = d.subDict("wallBoundary").word("type") == "dynamic" ? SchemeSettings::Walls::dynamic
-                                                                  : SchemeSettings::Walls::adami;
-    if (!s.dynamicWalls()) s.wallImpact = d.subDict("wallBoundary").word("impact") == "acoustic";
     s.integrator = d.word("integrator");
     s.arkodeRelativeTolerance = d.subDict("arkode").scalar("relativeTolerance");
     s.forceCoefficient = d.subDict("timeStep").scalar("forceCoefficient");

@@ -35,10 +35,7 @@ struct SchemeSettings {
     bool damping = false;  // an absorbing layer along the walls
     Real dampingWidth = 0;
     std::optional<Real> dampingRate;  // absent: 9 c0 / width
-    bool noSlip = true;
-    bool wallImpact = false;  // WallImpact's pressure of a particle closing on a wall (adami)
-    enum class Walls { adami, dynamic } walls = Walls::adami;
-    bool dynamicWalls() const { return walls == Walls::dynamic; }  // DBC instead of Adami
+    bool noSlip = true;  // the walls' slip (the treatment itself: boundaries/WallBoundary.hpp)
     Real forceCoefficient = 0.25, viscousCoefficient = 0.125;
     //- The integrator (its class: integrators/, by this name)
     std::string integrator = "kickDriftKick";

@@ -23,8 +23,8 @@ struct Configuration {
         std::mt19937 rng(2024);
         std::uniform_real_distribution<Real> u(-1, 1);
         for (std::size_t i = 0; i < L.set.size(); ++i) {
-            L.set.vec<2>("position", i) += 0.2 * L.dx * Vec<2>(u(rng), u(rng));
-            L.set.vec<2>("velocity", i) = Vec<2>(u(rng), u(rng));
+            L.set.vectors<2>(fields::position)[i] += 0.2 * L.dx * Vec<2>(u(rng), u(rng));
+            L.set.vectors<2>(fields::velocity)[i] = Vec<2>(u(rng), u(rng));
             L.set.field("density").values[i] = L.rho0 * (1 + 0.01 * u(rng));
             L.set.field("pressure").values[i] = 1e4 * (1 + u(rng));
         }

@@ -48,7 +48,7 @@ void generate(const sph::Case& c) {
     std::size_t total = 0, bytes = 0;
     for (const auto& set : sets) {
         sph::Real mass = 0;
-        for (const auto m : set.field("mass").values) mass += m;
+        for (const auto m : set.field(sph::fields::mass).values) mass += m;
         std::printf("    %-16s %-6s %12zu %14.6g\n", set.name().c_str(), sph::kindName(set.kind()).c_str(), set.size(),
                     mass);
         total += set.size();

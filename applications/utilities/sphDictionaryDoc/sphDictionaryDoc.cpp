@@ -1,10 +1,12 @@
 // Description
 //     Prints the reference of every case dictionary key (Markdown), from the schemas in
-//     etc/caseDicts. etc/doc/dictionaries.md is this output; a test keeps the two equal.
+//     etc/caseDicts, and the attributes a particle file's sets carry (particles/SetAttributes.hpp).
+//     etc/doc/dictionaries.md is this output; a test keeps the two equal.
 
 #include "case/Application.hpp"
 #include "core/EtcFiles.hpp"
 #include "dictionary/Dictionary.hpp"
+#include "particles/SetAttributes.hpp"
 
 #include <algorithm>
 #include <iostream>
@@ -22,5 +24,12 @@ int main(int argc, char** argv) {
                      "the test `dictionaryReferenceUpToDate` fails when this page and the schemas differ.\n"
                      "A key marked optional may be left out; its description says what its absence means.\n\n";
         for (const auto& name : names) std::cout << sph::documentSchema(name);
+        std::cout << "## Particle set attributes\n\n"
+                     "Numbers constant over a particle set, in its particle file's field data beside `TimeValue`,\n"
+                     "`dimension`, `setKind`, `fieldUnits` and `runId`; written by sphGenerate and sphSolve. A file\n"
+                     "with an attribute not listed here, or of another length, is refused with its name.\n\n"
+                     "| attribute | length | meaning |\n|---|---|---|\n";
+        for (const sph::AttributeName& a : sph::knownAttributes())
+            std::cout << "| `" << a.name << "` | " << sph::describeAttributeLength(a) << " | " << a.meaning << " |\n";
     });
 }

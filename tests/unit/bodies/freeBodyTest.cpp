@@ -16,8 +16,8 @@ namespace {
 
 ParticleSet bodySet(const Vec<2>& reference) {
     ParticleSet set = ParticleSet::withStandardFields("b", SetKind::body, 2, 1);
-    set.attributes()["referencePoint"] = {reference.x(), reference.y()};
-    set.attributes()["displacement"] = {0, 0};
+    set.setAttribute(attributes::referencePoint, {reference.x(), reference.y()});
+    set.setAttribute(attributes::displacement, {0, 0});
     return set;
 }
 
@@ -30,8 +30,8 @@ std::unique_ptr<FreeBody<2>> freeBody(const std::string& motion, const ParticleS
 
 ParticleSet bodySet3(const Vec<3>& reference) {
     ParticleSet set = ParticleSet::withStandardFields("b", SetKind::body, 3, 1);
-    set.attributes()["referencePoint"] = {reference.x(), reference.y(), reference.z()};
-    set.attributes()["displacement"] = {0, 0, 0};
+    set.setAttribute(attributes::referencePoint, {reference.x(), reference.y(), reference.z()});
+    set.setAttribute(attributes::displacement, {0, 0, 0});
     return set;
 }
 
@@ -152,7 +152,7 @@ TEST(freeBody, restartsFromTheStoredStateExactly) {
         first->advance(n * dt, (n + 1) * dt);
     }
     first->storeState(set);
-    set.attributes()["referencePoint"] = {0, first->centreOfMass().y()};
+    set.setAttribute(attributes::referencePoint, {0, first->centreOfMass().y()});
     auto second = freeBody(motion, set);
     for (int n = 100; n < 200; ++n) {
         second->setFluidLoads(Vec<2>(0, 3 * std::sin(n * dt)), AxialVector<2>::Zero());
@@ -280,7 +280,7 @@ TEST(freeBody3D, restartsFromTheStoredStateExactly) {
     for (int n = 0; n < 100; ++n)
         loads(*first, n), first->advance(n * dt, (n + 1) * dt), p.move(*first, n * dt, (n + 1) * dt);
     first->storeState(set);
-    set.attributes()["referencePoint"] = {p.reference.x(), p.reference.y(), p.reference.z()};
+    set.setAttribute(attributes::referencePoint, {p.reference.x(), p.reference.y(), p.reference.z()});
     auto second = freeBody3(motion, set);
     for (int n = 100; n < 200; ++n) loads(*second, n), second->advance(n * dt, (n + 1) * dt);
     for (int d = 0; d < 3; ++d) {

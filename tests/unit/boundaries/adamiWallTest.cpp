@@ -73,7 +73,7 @@ TEST(adamiWall, extrapolatesTheHydrostaticPressure) {
     for (std::size_t i = 0; i < L.set.size(); ++i) L.set.field("pressure").values[i] = L.rho0 * g * (H - L.x(i).y());
     // no-slip: a fluid sliding at (1, 0) over a wall at rest is mirrored to (-1, 0) for the
     // viscous terms; a wall particle out of the fluid's reach keeps the wall's velocity
-    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.vec<2>("velocity", i) = Vec<2>(1, 0);
+    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.vectors<2>(fields::velocity)[i] = Vec<2>(1, 0);
     extrapolate(0);
     for (std::size_t k = 0; k < n; ++k) {
         const bool reached = sorted[2 * k + 1] > -0.02;

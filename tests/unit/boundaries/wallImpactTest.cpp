@@ -66,8 +66,8 @@ std::vector<Real> accelerate(test::LatticeFluid& L, const FlatWall& wall, bool i
 //- One fluid particle at height y above the wall with velocity v and pressure p (the wall's too)
 Vec<2> droplet(Real y, const Vec<2>& v, Real p, bool impact) {
     test::LatticeFluid L(1, 0.01, 1.3, WendlandC2::support);
-    L.set.vec<2>("position", 0) = Vec<2>(0.5 * L.dx, y * L.dx);
-    L.set.vec<2>("velocity", 0) = v;
+    L.set.vectors<2>(fields::position)[0] = Vec<2>(0.5 * L.dx, y * L.dx);
+    L.set.vectors<2>(fields::velocity)[0] = v;
     L.set.field("pressure").values[0] = p;
     const FlatWall wall(L, p);
     const std::vector<Real> a = accelerate(L, wall, impact);
@@ -143,8 +143,8 @@ TEST(wallImpact, fluidAndWallExchangeMomentumExactly) {
     for (std::size_t i = 0; i < L.set.size(); ++i) {
         Vec<2> x = L.x(i);
         if (x.y() < L.dx) x.y() -= 0.25 * L.dx * (1 + unit(random));  // the bottom row into the contact zone
-        L.set.vec<2>("position", i) = x;
-        L.set.vec<2>("velocity", i) = Vec<2>(unit(random), unit(random));
+        L.set.vectors<2>(fields::position)[i] = x;
+        L.set.vectors<2>(fields::velocity)[i] = Vec<2>(unit(random), unit(random));
         L.set.field("pressure").values[i] = 1e4 * unit(random) - 5e3;
         L.set.field("density").values[i] = L.rho0 * (1 + 0.01 * unit(random));
     }

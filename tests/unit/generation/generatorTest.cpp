@@ -51,7 +51,7 @@ TEST(generator, boxFillHasLatticeCountAndExactMass) {
     EXPECT_EQ(sets[0].size(), 200u);
     EXPECT_NEAR(totalMass(sets[0]), 1000.0 * 2.0, 1e-12 * 2000);
     for (std::size_t i = 0; i < sets[0].size(); ++i) {
-        const Vec<2> p = sets[0].vec<2>("position", i);
+        const Vec<2> p = sets[0].vectors<2>(fields::position)[i];
         EXPECT_TRUE(p.x() > 0 && p.x() < 1 && p.y() > 0 && p.y() < 2);
         EXPECT_EQ(sets[0].field("density").values[i], 1000.0);  // gravity off: rho0
     }
@@ -113,7 +113,7 @@ TEST(generator, wallLayersFillTheKernelSupport) {
         double deepest = 0;
         std::size_t bottom = 0;
         for (std::size_t i = 0; i < walls.size(); ++i) {
-            const Vec<2> p = walls.vec<2>("position", i), n = walls.vec<2>("normal", i);
+            const Vec<2> p = walls.vectors<2>(fields::position)[i], n = walls.vectors<2>(fields::normal)[i];
             EXPECT_NEAR(n.norm(), 1.0, 1e-9);
             EXPECT_LE(p.y(), 4.0);  // open top
             if (p.x() > 0 && p.x() < 4) {  // bottom wall, away from the corners
@@ -140,25 +140,25 @@ TEST(generator, curvedTankWallsAndCylinderBody) {
     const ParticleSet& body = set(sets, "cylinder");
     const int layers = 3;
     for (std::size_t i = 0; i < walls.size(); ++i) {
-        const Vec<2> p = walls.vec<2>("position", i);
+        const Vec<2> p = walls.vectors<2>(fields::position)[i];
         EXPECT_GE(p.norm(), 1.0);
         EXPECT_LE(p.norm(), 1.0 + layers * 0.02 + 1e-12);
-        EXPECT_NEAR(walls.vec<2>("normal", i).dot(-p.normalized()), 1.0, 1e-6);  // into the tank
+        EXPECT_NEAR(walls.vectors<2>(fields::normal)[i].dot(-p.normalized()), 1.0, 1e-6);  // into the tank
     }
     EXPECT_NEAR(static_cast<double>(walls.size()) / (M_PI * (1.06 * 1.06 - 1) / 0.0004), 1.0, 0.05);
     for (std::size_t i = 0; i < body.size(); ++i) {
-        const Vec<2> r = body.vec<2>("position", i) - Vec<2>(0, 0.5);
+        const Vec<2> r = body.vectors<2>(fields::position)[i] - Vec<2>(0, 0.5);
         EXPECT_LT(r.norm(), 0.2);
         EXPECT_GE(r.norm(), 0.2 - layers * 0.02 - 1e-12);
-        EXPECT_NEAR(body.vec<2>("normal", i).dot(r.normalized()), 1.0, 1e-6);  // out of the body
+        EXPECT_NEAR(body.vectors<2>(fields::normal)[i].dot(r.normalized()), 1.0, 1e-6);  // out of the body
     }
-    const auto& ref = body.attributes().at("referencePoint");
+    const auto& ref = body.attribute(attributes::referencePoint);
     EXPECT_NEAR(ref[0], 0, 1e-12);
     EXPECT_NEAR(ref[1], 0.5, 1e-12);
     // the fluid leaves the body out
     const ParticleSet& fluid = set(sets, "fluid");
     for (std::size_t i = 0; i < fluid.size(); ++i)
-        EXPECT_GT((fluid.vec<2>("position", i) - Vec<2>(0, 0.5)).norm(), 0.2);
+        EXPECT_GT((fluid.vectors<2>(fields::position)[i] - Vec<2>(0, 0.5)).norm(), 0.2);
 }
 
 TEST(generator, hydrostaticInitialState) {
@@ -167,7 +167,7 @@ TEST(generator, hydrostaticInitialState) {
     const ParticleSet& fluid = set(sets, "fluid");
     const EquationOfState eos = GenerationSpec<2>::read(c.get()).eos;
     for (std::size_t i = 0; i < fluid.size(); ++i) {
-        const double y = fluid.vec<2>("position", i).y(), p = fluid.field("pressure").values[i];
+        const double y = fluid.vectors<2>(fields::position)[i].y(), p = fluid.field("pressure").values[i];
         EXPECT_NEAR(p, 1000 * 9.81 * (1 - y), 1e-9);
         EXPECT_NEAR(eos.pressure(fluid.field("density").values[i]), p, 1e-8);
         EXPECT_GT(fluid.field("density").values[i], 1000.0);
@@ -176,7 +176,7 @@ TEST(generator, hydrostaticInitialState) {
     // walls below the water take the pressure continued below the bottom
     const ParticleSet& walls = set(sets, "walls");
     for (std::size_t i = 0; i < walls.size(); ++i) {
-        const Vec<2> p = walls.vec<2>("position", i);
+        const Vec<2> p = walls.vectors<2>(fields::position)[i];
         if (p.x() > 0.5 && p.x() < 3.5 && p.y() < 0)
             EXPECT_NEAR(walls.field("pressure").values[i], 1000 * 9.81 * (1 - p.y()), 1e-6);
         if (p.y() > 1.2) EXPECT_EQ(walls.field("pressure").values[i], 0.0);
@@ -194,10 +194,10 @@ TEST(generator, symmetryPlaneKeepsThePositiveHalf) {
     const auto sets = generate(c);
     EXPECT_EQ(set(sets, "fluid").size(), 50u * 25u);
     for (const auto& s : sets)
-        for (std::size_t i = 0; i < s.size(); ++i) EXPECT_GT(s.vec<2>("position", i).x(), 0.0) << s.name();
+        for (std::size_t i = 0; i < s.size(); ++i) EXPECT_GT(s.vectors<2>(fields::position)[i].x(), 0.0) << s.name();
     double minX = 1;
     for (std::size_t i = 0; i < set(sets, "wedge").size(); ++i)
-        minX = std::min(minX, set(sets, "wedge").vec<2>("position", i).x());
+        minX = std::min(minX, set(sets, "wedge").vectors<2>(fields::position)[i].x());
     EXPECT_NEAR(minX, 0.01, 1e-12);  // half a spacing from the plane
 }
 
@@ -215,20 +215,21 @@ TEST(generator, conformingWedgeLayersFollowTheSurface) {
     const int layers = 3;  // cubic spline, h = 1.3 dx: support 2.6 dx
     std::vector<int> perLayer(layers, 0);
     for (std::size_t i = 0; i < wedge.size(); ++i) {
-        const Vec<2> p = wedge.vec<2>("position", i);
+        const Vec<2> p = wedge.vectors<2>(fields::position)[i];
         EXPECT_GT(p.x(), 0.0);
         const double depth = -shape.signedDistance(p) / 0.02 - 0.5;
         EXPECT_NEAR(depth, std::round(depth), 1e-9) << "particle " << i << " is not on a layer";
         ASSERT_GE(std::lround(depth), 0);
         ASSERT_LT(std::lround(depth), layers);
         ++perLayer[std::lround(depth)];
-        EXPECT_NEAR(wedge.vec<2>("normal", i).norm(), 1.0, 1e-6);
+        EXPECT_NEAR(wedge.vectors<2>(fields::normal)[i].norm(), 1.0, 1e-6);
     }
     // the outer row along the slanted face is spaced within 10% of dx
     std::vector<Vec<2>> row;
     for (std::size_t i = 0; i < wedge.size(); ++i) {
-        const Vec<2> p = wedge.vec<2>("position", i);
-        if (-shape.signedDistance(p) < 0.011 && std::fabs(wedge.vec<2>("normal", i).y()) < 0.99) row.push_back(p);
+        const Vec<2> p = wedge.vectors<2>(fields::position)[i];
+        if (-shape.signedDistance(p) < 0.011 && std::fabs(wedge.vectors<2>(fields::normal)[i].y()) < 0.99)
+            row.push_back(p);
     }
     std::sort(row.begin(), row.end(), [](const Vec<2>& a, const Vec<2>& b) { return a.x() < b.x(); });
     ASSERT_GT(row.size(), 5u);
@@ -236,7 +237,8 @@ TEST(generator, conformingWedgeLayersFollowTheSurface) {
     // the first point is half a spacing up the face from the keel, so the row continues
     // evenly through its mirror image
     double nearest = 1;
-    for (std::size_t i = 0; i < wedge.size(); ++i) nearest = std::min(nearest, wedge.vec<2>("position", i).x());
+    for (std::size_t i = 0; i < wedge.size(); ++i)
+        nearest = std::min(nearest, wedge.vectors<2>(fields::position)[i].x());
     EXPECT_NEAR(nearest, 0.01 * std::cos(M_PI / 6), 0.002);
 }
 
@@ -253,8 +255,8 @@ TEST(generator, conformingBoxLayersAreTheLatticeOnes) {
         const ParticleSet& block = set(sets, "block");
         std::vector<std::pair<long, long>> cells;
         for (std::size_t i = 0; i < block.size(); ++i)
-            cells.emplace_back(std::lround(block.vec<2>("position", i).x() / 0.025),
-                               std::lround(block.vec<2>("position", i).y() / 0.025));
+            cells.emplace_back(std::lround(block.vectors<2>(fields::position)[i].x() / 0.025),
+                               std::lround(block.vectors<2>(fields::position)[i].y() / 0.025));
         std::sort(cells.begin(), cells.end());
         return cells;
     };
@@ -273,7 +275,7 @@ TEST(generator, conformingCircleRings) {
     for (int k = 0; k < 3; ++k) expected += std::lround(2 * M_PI * (0.2 - (k + 0.5) * 0.01) / 0.01);
     EXPECT_EQ(cylinder.size(), expected);
     for (std::size_t i = 0; i < cylinder.size(); ++i) {
-        const double depth = (0.2 - (cylinder.vec<2>("position", i) - Vec<2>(0.5, 0.75)).norm()) / 0.01 - 0.5;
+        const double depth = (0.2 - (cylinder.vectors<2>(fields::position)[i] - Vec<2>(0.5, 0.75)).norm()) / 0.01 - 0.5;
         EXPECT_NEAR(depth, std::round(depth), 1e-9);
     }
 }
@@ -329,11 +331,11 @@ TEST(generator, periodicAxisHasNoWallsAcrossIt) {
     const ParticleSet& walls = set(sets, "walls");
     EXPECT_EQ(walls.size(), 2u * 3u * 20u);  // three layers below and above, none left or right
     for (std::size_t i = 0; i < walls.size(); ++i) {
-        EXPECT_GT(walls.vec<2>("position", i).x(), 0.0);
-        EXPECT_LT(walls.vec<2>("position", i).x(), 2.0);
+        EXPECT_GT(walls.vectors<2>(fields::position)[i].x(), 0.0);
+        EXPECT_LT(walls.vectors<2>(fields::position)[i].x(), 2.0);
     }
-    EXPECT_EQ(set(sets, "fluid").attributes().at("periodicAxes"), std::vector<Real>{0});
-    EXPECT_EQ(set(sets, "fluid").attributes().at("periodMax"), std::vector<Real>{2});
+    EXPECT_EQ(set(sets, "fluid").attribute(attributes::periodicAxes), std::vector<Real>{0});
+    EXPECT_EQ(set(sets, "fluid").attribute(attributes::periodMax), std::vector<Real>{2});
     const TempCase odd(
         case2D("dx: 0.3\ntank:\n  shape: {type: box, min: [0, 0], max: [2, 1]}\n"
                "periodic: [x]\nfluid:\n  - shape: {type: box, min: [0, 0], max: [2, 1]}\n",

@@ -29,7 +29,9 @@ ParticleSet randomSet(const std::string& name, SetKind kind, int dim, std::size_
         for (auto& v : f.values) v = u(rng) * std::exp(u(rng) / 100);  // spans many exponents
     set.field("pressure").values[0] = -0.0;
     set.field("pressure").values[1] = 4.9406564584124654e-324;  // the smallest denormal
-    set.attributes()["referencePoint"] = {0.1, 1.0 / 3.0, std::nextafter(1.0, 2.0)};
+    std::vector<Real> reference{0.1, 1.0 / 3.0, std::nextafter(1.0, 2.0)};
+    reference.resize(dim);
+    set.setAttribute(attributes::referencePoint, reference);
     return set;
 }
 
@@ -74,6 +76,30 @@ TEST(vtpFile, unreadableFileIsAnError) {
     std::filesystem::create_directory(c.root() / "0");
     c.write("0/broken.vtp", "<VTKFile type=\"PolyData\"> not really");
     EXPECT_THROW(readVtp(c.root() / "0/broken.vtp"), Error);
+}
+
+// a set attribute the suite does not know, or one of the wrong length, is an error naming the file
+TEST(vtpFile, unknownOrMisshapenAttributeIsAnErrorNamingTheFile) {
+    const TempCase c(std::map<std::string, std::string>{});
+    const auto file = c.root() / "body.vtp";
+    writeVtp(randomSet("body", SetKind::body, 2, 4, 5), 0.0, file);
+    const std::string text = slurp(file);
+    ASSERT_NE(text.find("referencePoint"), std::string::npos);
+    auto withName = [&](const std::string& name) {  // the same file with the attribute renamed
+        std::string edited = text;
+        edited.replace(edited.find("referencePoint"), name.size(), name);
+        std::ofstream(file, std::ios::binary) << edited;
+    };
+    withName("referencePiont");  // misspelt: unknown
+    EXPECT_THAT([&] { readVtp(file); },
+                testing::ThrowsMessage<Error>(testing::AllOf(
+                    testing::HasSubstr(file.string()), testing::HasSubstr("unknown set attribute 'referencePiont'"),
+                    testing::HasSubstr("did you mean 'referencePoint'"))));
+    withName("dampingSurface");  // known, but one number where the file has two
+    EXPECT_THAT([&] { readVtp(file); },
+                testing::ThrowsMessage<Error>(testing::AllOf(testing::HasSubstr(file.string()),
+                                                             testing::HasSubstr("dampingSurface has 2 numbers"),
+                                                             testing::HasSubstr("expected 1 number"))));
 }
 
 TEST(timeFolder, writeReplacesWholeFolderAndSeriesListsTimes) {

@@ -21,7 +21,7 @@ struct LatticeFluid {
         for (int i = 0; i < n; ++i)
             for (int j = 0; j < n; ++j) {
                 const std::size_t k = static_cast<std::size_t>(i) * n + j;
-                set.vec<2>("position", k) = Vec<2>((j + 0.5) * dx, (i + 0.5) * dx);
+                set.vectors<2>(fields::position)[k] = Vec<2>((j + 0.5) * dx, (i + 0.5) * dx);
                 set.field("mass").values[k] = rho0 * dx * dx;
                 set.field("density").values[k] = rho0;
             }
@@ -29,7 +29,7 @@ struct LatticeFluid {
         cells.build(grid, set.data("position"), set.size());
         set.reorder(cells.order());
     }
-    Vec<2> x(std::size_t i) const { return set.vec<2>("position", i); }
+    Vec<2> x(std::size_t i) const { return set.vectors<2>(fields::position)[i]; }
     bool interior(std::size_t i, Real support) const {
         const Vec<2> p = x(i);
         const Real margin = support * h + dx;

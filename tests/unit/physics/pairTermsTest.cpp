@@ -67,7 +67,7 @@ TEST(continuityDensity, linearVelocityGivesMinusRhoDivergence) {
     LatticeFluid L(40, 0.01, 1.3, CubicSpline::support);
     Eigen::Matrix2d A;
     A << 2.0, 0.5, -1.0, 0.7;  // divergence 2.7 1/s
-    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.vec<2>("velocity", i) = A * L.x(i);
+    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.vectors<2>(fields::velocity)[i] = A * L.x(i);
     std::vector<Real> drho(L.set.size());
     test::densityRate<CubicSpline, DensityDiffusionType::none>(L.input(), {}, drho.data());
     const Real M = latticeGradientMoment<CubicSpline>(1.3);
@@ -131,7 +131,7 @@ TEST(artificialViscosity, actsOnApproachingPairsOnly) {
     EXPECT_NEAR(av.pi<2>(approaching, r, r.squaredNorm(), 1000, 1000), (-0.1 * 30 * mu + 0.2 * mu * mu) / 1000, 1e-15);
     // uniform translation leaves no viscous force
     LatticeFluid L(20, 0.01, 1.3, 2);
-    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.vec<2>("velocity", i) = Vec<2>(3, -1);
+    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.vectors<2>(fields::velocity)[i] = Vec<2>(3, -1);
     RatesInput<2> in = L.input();
     in.viscosity = true;
     in.artificial = av;
@@ -143,7 +143,8 @@ TEST(artificialViscosity, actsOnApproachingPairsOnly) {
 TEST(laminarViscosity, quadraticVelocityGivesNuLaplacian) {
     LatticeFluid L(40, 0.01, 1.3, CubicSpline::support);
     const Real c = 3, nu = 1e-3;  // u = c y^2: nu Laplacian(u) = 2 c nu
-    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.vec<2>("velocity", i) = Vec<2>(c * L.x(i).y() * L.x(i).y(), 0);
+    for (std::size_t i = 0; i < L.set.size(); ++i)
+        L.set.vectors<2>(fields::velocity)[i] = Vec<2>(c * L.x(i).y() * L.x(i).y(), 0);
     RatesInput<2> in = L.input();
     in.laminar = LaminarViscosity{nu, L.h};
     std::vector<Real> a(2 * L.set.size());
@@ -168,7 +169,8 @@ TEST(laminarViscosity, quadraticVelocityGivesNuLaplacian) {
 TEST(viscousStress, shearRateOfALinearVelocityIsExactToTheLatticeMoment) {
     LatticeFluid L(40, 0.01, 1.3, CubicSpline::support);
     const Real a = 2, b = -0.5;  // v = (a y, b x): eps_xy = a + b, no normal part, div v = 0
-    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.vec<2>("velocity", i) = Vec<2>(a * L.x(i).y(), b * L.x(i).x());
+    for (std::size_t i = 0; i < L.set.size(); ++i)
+        L.set.vectors<2>(fields::velocity)[i] = Vec<2>(a * L.x(i).y(), b * L.x(i).x());
     std::vector<Real> eps, unused;
     test::stressViscosity<CubicSpline>(L.input(), eps, unused);
     const Real M = latticeGradientMoment<CubicSpline>(1.3);
@@ -189,7 +191,8 @@ TEST(viscousStress, quadraticVelocityGivesNuLaplacian) {
     // stress form gives nu Laplacian(u) = 2 c nu to the square of the lattice moment
     LatticeFluid L(40, 0.01, 1.3, CubicSpline::support);
     const Real c = 3, nu = 1e-3;
-    for (std::size_t i = 0; i < L.set.size(); ++i) L.set.vec<2>("velocity", i) = Vec<2>(c * L.x(i).y() * L.x(i).y(), 0);
+    for (std::size_t i = 0; i < L.set.size(); ++i)
+        L.set.vectors<2>(fields::velocity)[i] = Vec<2>(c * L.x(i).y() * L.x(i).y(), 0);
     RatesInput<2> in = L.input();
     in.stress = ViscousStress{nu};
     std::vector<Real> eps, acc;
@@ -313,11 +316,11 @@ TEST(particleShifting, regularLatticeStaysAndDisplacedParticleReturns) {
         const Vec<2> site = L.x(c), d = Vec<2>(0.6, -0.8) * 0.02 * L.dx;
         Vec<2> back[2];
         for (int k = 0; k < 2; ++k) {
-            L.set.vec<2>("position", c) = site + (k + 1) * d;
+            L.set.vectors<2>(fields::position)[c] = site + (k + 1) * d;
             const auto s = shifts<WendlandC2>(L, hUdt);
             back[k] = Eigen::Map<const Vec<2>>(s.data() + 2 * c);
         }
-        L.set.vec<2>("position", c) = site;
+        L.set.vectors<2>(fields::position)[c] = site;
         EXPECT_LT(back[0].normalized().dot(d.normalized()), -0.999) << hdx;  // back towards the site
         EXPECT_NEAR(back[1].norm() / back[0].norm(), 2.0, 0.02) << hdx;  // linear in d
     }
@@ -344,7 +347,7 @@ TEST(particleShifting, freeSurfaceParticlesShiftAlongTheSurfaceOnly) {
     }
     EXPECT_GT(surface, 5);
     const std::size_t c = nearest(L, Vec<2>(0.155, top));
-    L.set.vec<2>("position", c) += Vec<2>(0.05 * L.dx, 0);
+    L.set.vectors<2>(fields::position)[c] += Vec<2>(0.05 * L.dx, 0);
     s = shifts<CubicSpline>(L, hUdt);
     EXPECT_LT(s[2 * c], 0);
     EXPECT_LT(std::fabs(s[2 * c + 1]), 0.05 * std::fabs(s[2 * c]));  // (the normal tilts a little)
