@@ -59,7 +59,7 @@ endmacro()
 
 sph_require(Eigen3 libeigen3-dev NO_MODULE)
 sph_require(yaml-cpp libyaml-cpp-dev)
-sph_require(VTK libvtk9-dev COMPONENTS CommonCore CommonDataModel IOXML)
+sph_require(VTK libvtk9-dev COMPONENTS CommonCore CommonDataModel IOXML IOGeometry IOPLY FiltersCore)
 sph_require(SUNDIALS libsundials-dev)
 sph_require(OpenMP libomp-dev)
 if(SPH_BUILD_TESTS)

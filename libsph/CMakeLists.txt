@@ -7,6 +7,6 @@ target_compile_definitions(sph PRIVATE SPH_SOURCE_ETC_DIR="${PROJECT_SOURCE_DIR}
 target_compile_options(sph PRIVATE -Wall -Wextra)
 target_link_libraries(sph
   PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX
-  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOGeometry VTK::IOPLY VTK::FiltersCore
           SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
 install(TARGETS sph LIBRARY DESTINATION lib)

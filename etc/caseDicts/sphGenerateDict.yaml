@@ -169,3 +169,14 @@ definitions:
           keel: {type: vector, unit: m, required: true, doc: keel point (lowest point)}
           breadth: {type: scalar, unit: m, range: "(0, inf)", required: true, doc: breadth at the top}
           deadrise: {type: scalar, unit: deg, range: "(0, 90)", required: true, doc: angle between each side and the horizontal}
+      stl:
+        doc: >-
+          a 3D solid bounded by a closed triangle mesh read from an STL (ASCII or binary) or PLY
+          file; the mesh must be closed, manifold and consistently oriented with its normals out
+          (each checked, with the count of bad edges); inside and outside from the signed
+          distance to the nearest triangle (angle-weighted pseudonormals: exact at sharp edges)
+        keys:
+          file: {type: word, required: true, doc: "the mesh file, relative to the case (e.g. constant/geometry/hull.stl)"}
+          scale: {type: scalar, default: 1, doc: "factor on the file's coordinates (e.g. 0.001 for a file in mm); negative mirrors"}
+          rotate: {type: vector, unit: deg, default: [0, 0, 0], doc: "turns about the x, then y, then z axis through the origin, after scaling"}
+          translate: {type: vector, unit: m, default: [0, 0, 0], doc: "shift after scaling and turning"}

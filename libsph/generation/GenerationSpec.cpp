@@ -22,8 +22,9 @@ void checkResolved(const Shape<D>& shape, Real dx) {
 }
 
 template <int D>
-std::unique_ptr<Shape<D>> readShape(const Dictionary& parent, const std::string& key, Real dx) {
-    auto shape = makeShape<D>(parent.subDict(key));
+std::unique_ptr<Shape<D>> readShape(const Dictionary& parent, const std::string& key, Real dx,
+                                    const std::filesystem::path& caseRoot) {
+    auto shape = makeShape<D>(parent.subDict(key), caseRoot);
     checkResolved(*shape, dx);
     return shape;
 }
@@ -69,7 +70,7 @@ GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
 
     if (dict.has("tank")) {
         const Dictionary tank = dict.subDict("tank");
-        spec.tank = Tank<D>{readShape<D>(tank, "shape", dx), tank.boolean("openTop"), tank.where()};
+        spec.tank = Tank<D>{readShape<D>(tank, "shape", dx, c.root()), tank.boolean("openTop"), tank.where()};
     }
     for (const std::string& axisName : dict.wordList("periodic")) {
         const int axis = axisName.size() == 1 ? axisName[0] - 'x' : -1;
@@ -89,8 +90,8 @@ GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
         FluidRegion<D> r;
         r.name = region.word("name");
         r.where = region.where();
-        r.shape = readShape<D>(region, "shape", dx);
-        for (const Dictionary& s : region.list("subtract")) r.subtract.push_back(makeShape<D>(s));
+        r.shape = readShape<D>(region, "shape", dx, c.root());
+        for (const Dictionary& s : region.list("subtract")) r.subtract.push_back(makeShape<D>(s, c.root()));
         if (region.has("velocity")) r.velocity = region.vector<D>("velocity");
         if (region.has("freeSurface")) r.freeSurface = region.scalar("freeSurface");
         for (const char* key : {"spacing", "density", "pressure"})
@@ -118,7 +119,7 @@ GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
                 body.error("name", "a body named '" + b.name + "' is already defined at " + other.where);
         if (b.name == "fluid" || b.name == "walls")
             body.error("name", "'" + b.name + "' is the name of a particle set the generator makes; choose another");
-        b.shape = readShape<D>(body, "shape", dx);
+        b.shape = readShape<D>(body, "shape", dx, c.root());
         b.referencePoint = body.has("referencePoint") ? body.vector<D>("referencePoint") : b.shape->centroid();
         b.conforming = body.has("particles") ? body.word("particles") == "conforming" : D == 2;
         // (asked with a coarse spacing: the whole curve at dx may be vast when dx is a typo)

@@ -5,6 +5,7 @@
 #include "geometry/Box.hpp"
 #include "geometry/Circle.hpp"
 #include "geometry/Polygon.hpp"
+#include "geometry/TriangulatedSurface.hpp"
 
 namespace sph {
 
@@ -41,8 +42,20 @@ std::unique_ptr<Shape<2>> makePolygonal(const Dictionary& entry, const std::stri
 
 }  // namespace
 
+std::unique_ptr<Shape<3>> makeSurface(const Dictionary& entry, const std::filesystem::path& caseRoot) {
+    const std::filesystem::path file = caseRoot / entry.word("file");
+    TriangleMesh mesh;
+    try {
+        mesh = readSurfaceFile(file);
+    } catch (const Error& e) { entry.error("file", e.what()); }
+    const Real scale = entry.scalar("scale");
+    if (!(scale != 0)) entry.error("scale", "expected a non-zero factor");
+    transformMesh(mesh, scale, entry.vector<3>("rotate"), entry.vector<3>("translate"));
+    return std::make_unique<TriangulatedSurface>(std::move(mesh), entry.where("file") + " (" + file.string() + ")");
+}
+
 template <int D>
-std::unique_ptr<Shape<D>> makeShape(const Dictionary& entry) {
+std::unique_ptr<Shape<D>> makeShape(const Dictionary& entry, const std::filesystem::path& caseRoot) {
     const std::string type = entry.word("type");
     std::unique_ptr<Shape<D>> shape;
     if (type == "box") {
@@ -57,6 +70,11 @@ std::unique_ptr<Shape<D>> makeShape(const Dictionary& entry) {
             shape = makePolygonal<D>(entry, type);
         else
             makePolygonal<D>(entry, type);
+    } else if (type == "stl") {
+        if constexpr (D == 3)
+            shape = makeSurface(entry, caseRoot);
+        else
+            entry.error("type", "'stl' is a 3D shape; this case is " + std::to_string(D) + "D");
     } else {
         entry.error("type", "no shape '" + type + "'");
     }
@@ -68,8 +86,8 @@ std::unique_ptr<Shape<D>> makeShape(const Dictionary& entry) {
 template class Shape<1>;
 template class Shape<2>;
 template class Shape<3>;
-template std::unique_ptr<Shape<1>> makeShape<1>(const Dictionary&);
-template std::unique_ptr<Shape<2>> makeShape<2>(const Dictionary&);
-template std::unique_ptr<Shape<3>> makeShape<3>(const Dictionary&);
+template std::unique_ptr<Shape<1>> makeShape<1>(const Dictionary&, const std::filesystem::path&);
+template std::unique_ptr<Shape<2>> makeShape<2>(const Dictionary&, const std::filesystem::path&);
+template std::unique_ptr<Shape<3>> makeShape<3>(const Dictionary&, const std::filesystem::path&);
 
 }  // namespace sph

@@ -3,10 +3,12 @@
 //     A region of space in D dimensions, known by its signed distance (negative inside).
 //     Used to fill fluid regions, to build wall layers outside the tank and body layers
 //     inside a body. Shapes are made from a dictionary entry by makeShape; its 'type' picks
-//     one of the registered shapes: box, circle (a sphere in 3D), polygon and wedge (2D).
+//     one of the shapes: box, circle (a sphere in 3D), polygon and wedge (2D), stl (3D: a
+//     closed triangle mesh from a file, TriangulatedSurface.hpp).
 
 #include "core/Types.hpp"
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,8 +52,9 @@ public:
     std::string where, type;
 };
 
-//- Construct the shape an entry describes ({type: box, min: ..., max: ...})
+//- Construct the shape an entry describes ({type: box, min: ..., max: ...}); files it names
+//  (stl) are relative to the case's root
 template <int D>
-std::unique_ptr<Shape<D>> makeShape(const Dictionary& entry);
+std::unique_ptr<Shape<D>> makeShape(const Dictionary& entry, const std::filesystem::path& caseRoot = {});
 
 }  // namespace sph
