@@ -144,6 +144,18 @@ keys:
         unit: m
         default: 0
         doc: coordinate of the plane along axis
+  symmetryPlanes:
+    type: list
+    optional: true
+    doc: >-
+      one or two mirror planes normal to different axes (two: a quarter of the scene, e.g. a
+      body of revolution entering along z with planes normal to x and y); particles on the
+      negative side of any of them are not generated. Instead of symmetryPlane, not with it
+    element:
+      type: dict
+      keys:
+        axis: {type: word, choices: [x, y, z], required: true, doc: the axis normal to the plane}
+        position: {type: scalar, unit: m, default: 0, doc: coordinate of the plane along axis}
 definitions:
   shape:
     type: select

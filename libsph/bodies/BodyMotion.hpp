@@ -98,7 +98,7 @@ template <int D>
 struct BodyMotionContext {
     const ParticleSet* body = nullptr;
     Vec<D> gravity = Vec<D>::Zero();
-    int halvedAxis = -1;
+    int halvedAxis = -1;  // the axis normal to the symmetry plane that cuts the body; -1 none, -2 two planes
 };
 
 //- The body motions' run-time selection table (nullptr made: fixed). Each motion registers

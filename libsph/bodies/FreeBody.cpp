@@ -65,6 +65,10 @@ FreeBody<D>::FreeBody(const Dictionary& motion, const ParticleSet& body, const V
         motion.error("freeMotion", "rotation (about all three axes) and " + std::string("rotation") +
                                        "XYZ"[rotationAxis_] + " (about one) exclude each other");
     if (freeRotation_) readInertia(motion);
+    if (halvedAxis_ == -2)
+        motion.error("type", "body '" + body.name() +
+                                 "' is cut by two symmetry planes (the case holds a quarter of it): a free body "
+                                 "may be cut by one plane only");
     if (halvedAxis_ >= 0) {
         if (freeAxis_[halvedAxis_])
             motion.error("freeMotion", std::string("the symmetry plane cuts body '") + body.name() +

@@ -48,7 +48,8 @@ template <int D>
 class FreeBody : public BodyMotion<D> {
 public:
     //- From the motion dictionary and the body's set (its attributes hold the state of a
-    //  restarted run); halvedAxis: the axis normal to a symmetry plane that cuts the body, or -1
+    //  restarted run); halvedAxis: the axis normal to a symmetry plane that cuts the body, -1
+    //  (none) or -2 (two planes cut it: refused)
     FreeBody(const Dictionary& motion, const ParticleSet& body, const Vec<D>& gravity, int halvedAxis);
     ~FreeBody() override;
 

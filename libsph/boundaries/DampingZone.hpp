@@ -38,10 +38,10 @@ struct DampingZone {
 
     //- The layer of a run on this fluid: its walls from the fluid set's attributes, or at the
     //  first start from the water's box now (then kept there); not on periodic axes, the
-    //  symmetry plane's side (axis symmetryAxis, -1: none) or the top. where: the dictionary
+    //  symmetry planes' sides (the axes in mirrored) or the top. where: the dictionary
     //  (system/sphSchemes) for messages
     static DampingZone setUp(ParticleSet& fluid, const Vec<D>& gravity, Real dx, const std::array<bool, D>& periodic,
-                             int symmetryAxis, Real width, Real rate, const std::string& where) {
+                             const std::array<bool, D>& mirrored, Real width, Real rate, const std::string& where) {
         DampingZone z;
         const Real g = gravity.norm();
         auto height = [&](const Vec<D>& x) { return g > 0 ? -gravity.dot(x) / g : Real(0); };
@@ -65,7 +65,7 @@ struct DampingZone {
         z.low = fluid.vectorAttribute<D>(dampingWallsMin);
         z.high = fluid.vectorAttribute<D>(dampingWallsMax);
         for (int a = 0; a < D; ++a) {
-            z.lowDamped[a] = !periodic[a] && a != symmetryAxis;
+            z.lowDamped[a] = !periodic[a] && !mirrored[a];
             z.highDamped[a] = !periodic[a] && (a != D - 1 || D == 1);  // not the free surface on top
         }
         z.surface = fluid.attribute(dampingSurface)[0];

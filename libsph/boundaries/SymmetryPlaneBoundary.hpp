@@ -1,18 +1,22 @@
 #pragma once
 // Description
-//     A symmetry plane (sphGenerateDict symmetryPlane: the case holds one half): the mirror
-//     images across it of the particles within a kernel support of it (the fluid's and each
-//     solid set's), rebuilt every step. The fluid sees them as solid neighbours, so the
-//     plane acts as a free-slip mirror; a fluid particle that drifts across the plane is
-//     reflected back (its image crossing the other way). Images carry the mirrored
-//     velocity, viscous velocity and (solids) normal; their density and pressure are
-//     refreshed from their sources before each use.
+//     Symmetry planes (sphGenerateDict symmetryPlane or symmetryPlanes: the case holds a half,
+//     or with two planes normal to different axes a quarter): the mirror images across them
+//     of the particles within a kernel support of them (the fluid's and each solid set's),
+//     rebuilt every step. With two planes a particle near both has three images: across
+//     each plane and across both (the corner). All images of one set form one mirror set,
+//     each image knowing the planes it is reflected in (its mask). The fluid sees them as
+//     solid neighbours, so each plane acts as a free-slip mirror; a fluid particle that
+//     drifts across a plane is reflected back (its image crossing the other way). Images
+//     carry the mirrored velocity, viscous velocity and (solids) normal; their density and
+//     pressure are refreshed from their sources before each use.
 
 #include "core/Error.hpp"
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 #include "particles/ParticleViews.hpp"
 
+#include <array>
 #include <vector>
 
 namespace sph {
@@ -24,6 +28,7 @@ public:
     struct Mirror {
         long source;  // -1: the fluid, else the solid set's index among the solids
         std::vector<std::size_t> of;  // source particle of each image
+        std::vector<unsigned char> mask;  // the planes each image is reflected in (bit p: plane p)
         std::vector<Real> x, v, rho, p, m, viscous, normal;  // normal: a solid's image only
         CellList<D> cells;
         //- The image as fluid neighbours (the fluid's image: source -1)
@@ -41,26 +46,51 @@ public:
     };
     enum class Of { fluid, solids, all };
 
+    //- A plane x[axis] = position (the case holds its side x[axis] > position)
+    struct Plane {
+        int axis;
+        Real position;
+    };
+
     SymmetryPlaneBoundary() = default;
-    //- The plane x[axis] = position; images of the particles closer than reach
-    SymmetryPlaneBoundary(int axis, Real position, Real reach) : axis_(axis), position_(position), reach_(reach) {}
+    //- The planes (one, or two normal to different axes); images of the particles closer than reach
+    SymmetryPlaneBoundary(std::vector<Plane> planes, Real reach) : planes_(std::move(planes)), reach_(reach) {
+        if (planes_.size() > 2 || (planes_.size() == 2 && planes_[0].axis == planes_[1].axis))
+            fail("at most two symmetry planes, normal to different axes");
+    }
 
-    bool on() const { return axis_ >= 0; }
-    int axis() const { return axis_; }
-    Real position() const { return position_; }
+    bool on() const { return !planes_.empty(); }
+    const std::vector<Plane>& planes() const { return planes_; }
+    //- Whether a plane is normal to axis d
+    bool mirrors(int d) const {
+        for (const Plane& q : planes_)
+            if (q.axis == d) return true;
+        return false;
+    }
+    //- The sign of component d in an image reflected in the planes of mask
+    Real sign(unsigned mask, int d) const {
+        Real s = 1;
+        for (std::size_t q = 0; q < planes_.size(); ++q)
+            if ((mask >> q & 1u) && planes_[q].axis == d) s = -s;
+        return s;
+    }
 
-    //- A position that crossed the plane reflected back (v too, where given); whether it was
+    //- A position that crossed a plane reflected back (v too, where given); whether it was
     bool reflect(Real* x, Real* v = nullptr) const {
-        if (axis_ < 0 || x[axis_] >= position_) return false;
-        x[axis_] = 2 * position_ - x[axis_];
-        if (v) v[axis_] = -v[axis_];
-        return true;
+        bool reflected = false;
+        for (const Plane& q : planes_)
+            if (x[q.axis] < q.position) {
+                x[q.axis] = 2 * q.position - x[q.axis];
+                if (v) v[q.axis] = -v[q.axis];
+                reflected = true;
+            }
+        return reflected;
     }
 
     //- The images of the sources now (in the grid's cells), with their state
     void build(const CellGrid<D>& grid, const Sources& s) {
         mirrors_.clear();
-        if (axis_ < 0) return;
+        if (planes_.empty()) return;
         add(grid, -1, *s.fluid, nullptr, false);
         for (std::size_t k = 0; k < s.solids.size(); ++k)
             add(grid, static_cast<long>(k), *s.solids[k], (*s.viscous)[k].data(), s.slides[k]);
@@ -78,7 +108,7 @@ public:
                 m.rho[k] = rho[m.of[k]];
                 m.p[k] = p[m.of[k]];
                 if (viscous)
-                    for (int d = 0; d < D; ++d) m.viscous[k * D + d] = (d == axis_ ? -1 : 1) * viscous[m.of[k] * D + d];
+                    for (int d = 0; d < D; ++d) m.viscous[k * D + d] = sign(m.mask[k], d) * viscous[m.of[k] * D + d];
             }
         }
     }
@@ -92,43 +122,56 @@ public:
     }
 
 private:
+    //- Where particle x's image reflected in the planes of mask lies
+    void image(const Real* x, unsigned mask, Real* out) const {
+        for (int d = 0; d < D; ++d) out[d] = x[d];
+        for (std::size_t q = 0; q < planes_.size(); ++q)
+            if (mask >> q & 1u) out[planes_[q].axis] = 2 * planes_[q].position - x[planes_[q].axis];
+    }
+
     void add(const CellGrid<D>& grid, long source, const ParticleSet& set, const Real* viscous, bool slides) {
-        const int a = axis_;
         Mirror m;
         m.source = source;
         const Real* x = set.data(fields::position);
+        const unsigned masks = 1u << planes_.size();
         for (std::size_t i = 0; i < set.size(); ++i)
-            if (x[i * D + a] - position_ < reach_) m.of.push_back(i);
+            for (unsigned mask = 1; mask < masks; ++mask) {  // each nonempty set of planes it is near to all of
+                bool near = true;
+                for (std::size_t q = 0; q < planes_.size(); ++q)
+                    if ((mask >> q & 1u) && !(x[i * D + planes_[q].axis] - planes_[q].position < reach_)) near = false;
+                if (near) m.of.push_back(i), m.mask.push_back(static_cast<unsigned char>(mask));
+            }
         const std::size_t n = m.of.size();
         std::vector<Real> images(n * D);
-        for (std::size_t k = 0; k < n; ++k)
-            for (int d = 0; d < D; ++d)
-                images[k * D + d] = d == a ? 2 * position_ - x[m.of[k] * D + d] : x[m.of[k] * D + d];
+        for (std::size_t k = 0; k < n; ++k) image(x + m.of[k] * D, m.mask[k], images.data() + k * D);
         if (m.cells.build(grid, images.data(), n) >= 0)
             fail("the mirror images across the symmetry plane leave the domain: enlarge domain in system/controlDict");
         std::vector<std::size_t> sorted(n);
-        for (std::size_t k = 0; k < n; ++k) sorted[k] = m.of[m.cells.order()[k]];
+        std::vector<unsigned char> sortedMask(n);
+        for (std::size_t k = 0; k < n; ++k)
+            sorted[k] = m.of[m.cells.order()[k]], sortedMask[k] = m.mask[m.cells.order()[k]];
         m.of.swap(sorted);
+        m.mask.swap(sortedMask);
         m.x.resize(n * D), m.v.resize(n * D), m.viscous.resize(n * D), m.normal.resize(source < 0 ? 0 : n * D);
         const Real* normal = source < 0 ? nullptr : set.data(fields::normal);
         m.rho.resize(n), m.p.resize(n), m.m.resize(n);
         const Real *v = set.data(fields::velocity), *mass = set.data(fields::mass);
         for (std::size_t k = 0; k < n; ++k) {
             const std::size_t i = m.of[k];
+            image(x + i * D, m.mask[k], m.x.data() + k * D);
             for (int d = 0; d < D; ++d) {
-                const Real sign = d == a ? -1 : 1;
-                m.x[k * D + d] = d == a ? 2 * position_ - x[i * D + d] : x[i * D + d];
-                m.v[k * D + d] = slides ? 0 : sign * v[i * D + d];
-                m.viscous[k * D + d] = sign * (viscous ? viscous[i * D + d] : v[i * D + d]);
-                if (normal) m.normal[k * D + d] = sign * normal[i * D + d];
+                const Real s = sign(m.mask[k], d);
+                m.v[k * D + d] = slides ? 0 : s * v[i * D + d];
+                m.viscous[k * D + d] = s * (viscous ? viscous[i * D + d] : v[i * D + d]);
+                if (normal) m.normal[k * D + d] = s * normal[i * D + d];
             }
             m.m[k] = mass[i];
         }
         mirrors_.push_back(std::move(m));
     }
 
-    int axis_ = -1;
-    Real position_ = 0, reach_ = 0;
+    std::vector<Plane> planes_;
+    Real reach_ = 0;
     std::vector<Mirror> mirrors_;
 };
 

@@ -43,8 +43,13 @@ GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
     spec.lattice.staggered = dict.word("lattice") == "staggered";
     if (dict.has("latticeOrigin")) spec.lattice.origin = dict.vector<D>("latticeOrigin");
 
-    if (dict.has("symmetryPlane")) {
-        const Dictionary plane = dict.subDict("symmetryPlane");
+    if (dict.has("symmetryPlane") && dict.has("symmetryPlanes"))
+        dict.error("symmetryPlanes", "give symmetryPlane (one plane) or symmetryPlanes (a list), not both");
+    std::vector<Dictionary> planes;
+    if (dict.has("symmetryPlane")) planes.push_back(dict.subDict("symmetryPlane"));
+    if (dict.has("symmetryPlanes")) planes = dict.list("symmetryPlanes");
+    if (planes.size() > 2) dict.error("symmetryPlanes", "at most two planes (a quarter of the scene)");
+    for (const Dictionary& plane : planes) {
         const int axis = plane.word("axis")[0] - 'x';
         if (axis >= D)
             plane.error("axis",
@@ -52,11 +57,12 @@ GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
         if (spec.lattice.staggered && axis == 0)
             plane.error("axis",
                         "a staggered lattice shifts rows along x, so it cannot be mirrored in a plane normal to x");
-        spec.symmetry = SymmetryPlane{axis, plane.scalar("position")};
+        if (spec.symmetryNormalTo(axis)) plane.error("axis", "two symmetry planes normal to the same axis");
+        spec.symmetry.push_back(SymmetryPlane{axis, plane.scalar("position")});
         if (!dict.has("latticeOrigin")) {
-            spec.lattice.origin[axis] = spec.symmetry->position;
+            spec.lattice.origin[axis] = spec.symmetry.back().position;
         } else {
-            const Real cells = (spec.symmetry->position - spec.lattice.origin[axis]) / dx;
+            const Real cells = (spec.symmetry.back().position - spec.lattice.origin[axis]) / dx;
             if (std::fabs(cells - std::round(cells)) > 1e-9)
                 dict.error("latticeOrigin",
                            "the symmetry plane must lie on a lattice line (a whole number of dx from latticeOrigin)");
@@ -81,7 +87,7 @@ GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
         const Real cells = (b.max[axis] - b.min[axis]) / dx;
         if (std::fabs(cells - std::round(cells)) > 1e-9)
             dict.error("periodic", "the tank's extent along " + axisName + " must be a whole number of dx");
-        if (spec.symmetry && spec.symmetry->axis == axis)
+        if (spec.symmetryNormalTo(axis))
             dict.error("periodic", "an axis cannot be both periodic and normal to the symmetry plane");
         spec.periodic[axis] = true;
         if (!dict.has("latticeOrigin")) spec.lattice.origin[axis] = b.min[axis];

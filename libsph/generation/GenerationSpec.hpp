@@ -57,7 +57,13 @@ struct GenerationSpec {
     std::optional<Tank<D>> tank;
     std::vector<FluidRegion<D>> fluid;
     std::vector<BodyShape<D>> bodies;
-    std::optional<SymmetryPlane> symmetry;
+    std::vector<SymmetryPlane> symmetry;  // none, one, or two normal to different axes (a quarter)
+    //- The symmetry plane normal to axis, or null
+    const SymmetryPlane* symmetryNormalTo(int axis) const {
+        for (const SymmetryPlane& p : symmetry)
+            if (p.axis == axis) return &p;
+        return nullptr;
+    }
     std::array<bool, D> periodic{};  // periodic axes, over the tank's extent
     EquationOfState eos;
     Vec<D> gravity = Vec<D>::Zero();

@@ -42,7 +42,9 @@ BoundBox<D> grown(BoundBox<D> b, Real by) {
 
 template <int D>
 bool keptBySymmetry(const GenerationSpec<D>& spec, const Vec<D>& p) {
-    return !spec.symmetry || p[spec.symmetry->axis] > spec.symmetry->position;
+    for (const SymmetryPlane& plane : spec.symmetry)
+        if (!(p[plane.axis] > plane.position)) return false;
+    return true;
 }
 
 template <int D>
@@ -217,9 +219,12 @@ std::vector<ParticleSet> generateParticles(const GenerationSpec<D>& spec, bool s
     setInitialPressure(spec, regionOf, sets);
     for (auto& set : sets) {
         set.setAttribute(attributes::particleSpacing, {spec.dx()});
-        if (spec.symmetry)
-            set.setAttribute(attributes::symmetryPlane,
-                             {static_cast<Real>(spec.symmetry->axis), spec.symmetry->position});
+        if (!spec.symmetry.empty()) {
+            std::vector<Real> planes;
+            for (const SymmetryPlane& plane : spec.symmetry)
+                planes.push_back(plane.axis), planes.push_back(plane.position);
+            set.setAttribute(attributes::symmetryPlane, planes);
+        }
     }
     std::vector<Real> axes, lo, hi;
     for (int a = 0; a < D; ++a)

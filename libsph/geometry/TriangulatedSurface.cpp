@@ -60,9 +60,10 @@ std::string count(std::size_t n, const std::string& what) {
 
 void transformMesh(TriangleMesh& mesh, Real scale, const Vec<3>& rotateDegrees, const Vec<3>& translate) {
     const Vec<3> r = rotateDegrees * Real(M_PI / 180);
-    const Eigen::Matrix<Real, 3, 3> R = (Eigen::AngleAxis<Real>(r.z(), Vec<3>::UnitZ()) * Eigen::AngleAxis<Real>(r.y(), Vec<3>::UnitY()) *
-                               Eigen::AngleAxis<Real>(r.x(), Vec<3>::UnitX()))
-                                  .toRotationMatrix();
+    const Eigen::Matrix<Real, 3, 3> R =
+        (Eigen::AngleAxis<Real>(r.z(), Vec<3>::UnitZ()) * Eigen::AngleAxis<Real>(r.y(), Vec<3>::UnitY()) *
+         Eigen::AngleAxis<Real>(r.x(), Vec<3>::UnitX()))
+            .toRotationMatrix();
     for (Vec<3>& p : mesh.points) p = R * (scale * p) + translate;
     if (scale < 0)  // a mirror image: keep the triangles facing out
         for (auto& t : mesh.triangles) std::swap(t[1], t[2]);

@@ -35,6 +35,7 @@ std::size_t exactLength(const AttributeName& a, int dimension) {
         case AttributeName::Length::orientation:
             return dimension == 3 ? 4 : 1;
         case AttributeName::Length::perAxis:
+        case AttributeName::Length::perPlane:
             break;
     }
     return 0;
@@ -44,6 +45,7 @@ std::size_t exactLength(const AttributeName& a, int dimension) {
 
 bool attributeLengthFits(const AttributeName& a, int dimension, std::size_t n) {
     if (a.length == AttributeName::Length::perAxis) return n <= static_cast<std::size_t>(dimension);
+    if (a.length == AttributeName::Length::perPlane) return n == 2 || (n == 4 && dimension == 3);
     return n == exactLength(a, dimension);
 }
 
@@ -61,12 +63,15 @@ std::string describeAttributeLength(const AttributeName& a) {
             return "1 in 2D, 4 in 3D";
         case AttributeName::Length::perAxis:
             return "one per periodic axis";
+        case AttributeName::Length::perPlane:
+            return "2 per symmetry plane (2, or 4 in 3D)";
     }
     return "";
 }
 
 std::string expectedAttributeLength(const AttributeName& a, int dimension) {
     if (a.length == AttributeName::Length::perAxis) return "0 to " + std::to_string(dimension) + " numbers";
+    if (a.length == AttributeName::Length::perPlane) return dimension == 3 ? "2 or 4 numbers" : "2 numbers";
     const std::size_t n = exactLength(a, dimension);
     return std::to_string(n) + (n == 1 ? " number" : " numbers");
 }

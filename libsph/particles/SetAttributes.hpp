@@ -18,7 +18,8 @@ struct AttributeName {
         dimension,  // a point or vector: the set's dimension of numbers
         axial,  // an axial vector: 1 number in 2D (about z), 3 in 3D
         orientation,  // 1 number in 1D and 2D (the angle about z), 4 in 3D (a unit quaternion w x y z)
-        perAxis  // one number per listed axis (0 to the dimension)
+        perAxis,  // one number per listed axis (0 to the dimension)
+        perPlane  // two numbers per symmetry plane (one or two planes)
     };
     const char* name;
     Length length;
@@ -33,8 +34,8 @@ inline constexpr AttributeName domainMin{"domainMin", AttributeName::Length::dim
                                          "the lower corner of the run's domain [m] (written by sphSolve)"};
 inline constexpr AttributeName domainMax{"domainMax", AttributeName::Length::dimension,
                                          "the upper corner of the run's domain [m] (written by sphSolve)"};
-inline constexpr AttributeName symmetryPlane{"symmetryPlane", AttributeName::Length::two,
-                                             "the symmetry plane's axis (0, 1, 2) and position on it [m]"};
+inline constexpr AttributeName symmetryPlane{"symmetryPlane", AttributeName::Length::perPlane,
+                                             "each symmetry plane's axis (0, 1, 2) and position on it [m]"};
 inline constexpr AttributeName periodicAxes{"periodicAxes", AttributeName::Length::perAxis,
                                             "the periodic axes (0, 1, 2)"};
 inline constexpr AttributeName periodMin{"periodMin", AttributeName::Length::perAxis,

@@ -261,9 +261,9 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
     for (const auto& region : spec.fluid)
         surface = std::max(surface, region.freeSurface.value_or(region.shape->bounds().max.y()));
     const Real lowest = body->shape->bounds().min.y();
-    const bool half = spec.symmetry && spec.symmetry->axis == 0 &&
-                      body->shape->bounds().min.x() < spec.symmetry->position &&
-                      body->shape->bounds().max.x() > spec.symmetry->position;
+    const SymmetryPlane* plane = spec.symmetryNormalTo(0);
+    const bool half =
+        plane && body->shape->bounds().min.x() < plane->position && body->shape->bounds().max.x() > plane->position;
     const Real factor = half ? 2 : 1;
 
     // what the shape's loads are compared with (SlammingReference.hpp)

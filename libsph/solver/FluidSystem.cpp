@@ -52,11 +52,15 @@ FluidSystem<D>::FluidSystem(const Case& c, const RunControl& control, const Equa
     dx_ = fluid.attribute(attributes::particleSpacing)[0];
     h_ = hdx * dx_;
     if (fluid.has(attributes::symmetryPlane)) {
-        const std::vector<Real>& plane = fluid.attribute(attributes::symmetryPlane);
-        symmetryPlane_ = SymmetryPlaneAt{static_cast<int>(plane[0]), plane[1]};
-        if (symmetryPlane_->axis < 0 || symmetryPlane_->axis >= D)
-            fail(c.timePath(start.name).string() + "/fluid.vtp: symmetryPlane's axis " +
-                 std::to_string(symmetryPlane_->axis) + " is not one of the " + std::to_string(D) + " axes");
+        const std::vector<Real>& planes = fluid.attribute(attributes::symmetryPlane);
+        for (std::size_t q = 0; q + 1 < planes.size(); q += 2) {
+            const SymmetryPlaneAt plane{static_cast<int>(planes[q]), planes[q + 1]};
+            if (plane.axis < 0 || plane.axis >= D || (q > 0 && plane.axis == symmetryPlanes_[0].axis))
+                fail(c.timePath(start.name).string() + "/fluid.vtp: symmetryPlane's axis " +
+                     std::to_string(plane.axis) + " is not one of the " + std::to_string(D) +
+                     " axes, or two planes share it");
+            symmetryPlanes_.push_back(plane);
+        }
     }
 
     // the domain: controlDict, else the one this run started with, else the particles' box
@@ -80,9 +84,9 @@ FluidSystem<D>::FluidSystem(const Case& c, const RunControl& control, const Equa
             }
         }
         // a half domain: the box of the whole (its mirror image too), so the images fit
-        if (symmetryPlane_) {
-            const int a = symmetryPlane_->axis;
-            const Real p = symmetryPlane_->position, lo = domain_.min[a], hi = domain_.max[a];
+        for (const SymmetryPlaneAt& plane : symmetryPlanes_) {
+            const int a = plane.axis;
+            const Real p = plane.position, lo = domain_.min[a], hi = domain_.max[a];
             domain_.min[a] = std::min(lo, 2 * p - hi), domain_.max[a] = std::max(hi, 2 * p - lo);
         }
         const Vec<D> margin = 0.25 * (domain_.max - domain_.min);

@@ -59,8 +59,8 @@ public:
     Real h() const { return h_; }
     const BoundBox<D>& domain() const { return domain_; }
     const std::array<bool, D>& periodic() const { return periodic_; }
-    //- The symmetry plane the fluid was generated against (its particle file's attribute), if any
-    const std::optional<SymmetryPlaneAt>& symmetryPlane() const { return symmetryPlane_; }
+    //- The symmetry planes the fluid was generated against (its particle file's attribute): none, one or two
+    const std::vector<SymmetryPlaneAt>& symmetryPlanes() const { return symmetryPlanes_; }
     const CellGrid<D>& grid() const { return grid_; }
     CellList<D>& fluidCells() { return fluidCells_; }
     const CellList<D>& fluidCells() const { return fluidCells_; }
@@ -118,7 +118,7 @@ private:
     Real dx_ = 0, h_ = 0;
     BoundBox<D> domain_;
     std::array<bool, D> periodic_{};
-    std::optional<SymmetryPlaneAt> symmetryPlane_;
+    std::vector<SymmetryPlaneAt> symmetryPlanes_;
     CellGrid<D> grid_;
     CellList<D> fluidCells_;
     std::vector<CellList<D>> solidCells_;

@@ -54,11 +54,15 @@ void RigidBodies<D>::read(const Case& c, FluidSystem<D>& sys, const SymmetryPlan
 
 template <int D>
 int RigidBodies<D>::halvedAxis(const ParticleSet& body, const SymmetryPlaneBoundary<D>& symmetry, Real dx) {
-    if (symmetry.axis() < 0) return -1;
     const Real* x = body.data(fields::position);
-    for (std::size_t i = 0; i < body.size(); ++i)
-        if (x[i * D + symmetry.axis()] - symmetry.position() < dx) return symmetry.axis();
-    return -1;
+    int axis = -1, cuts = 0;
+    for (const auto& plane : symmetry.planes())
+        for (std::size_t i = 0; i < body.size(); ++i)
+            if (x[i * D + plane.axis] - plane.position < dx) {
+                axis = plane.axis, ++cuts;
+                break;
+            }
+    return cuts > 1 ? -2 : axis;
 }
 
 template <int D>

@@ -54,8 +54,8 @@ public:
     void record(FluidSystem<D>& sys);
 
 private:
-    //- The symmetry plane's normal axis where the plane cuts this body (the case holds half
-    //  of it), else -1
+    //- The symmetry plane's normal axis where one plane cuts this body (the case holds half
+    //  of it), -1 where none does, -2 where two do
     static int halvedAxis(const ParticleSet& body, const SymmetryPlaneBoundary<D>& symmetry, Real dx);
     //- A moving body's particle velocity and acceleration at time t, from its motion
     void setVelocity(FluidSystem<D>& sys, std::size_t k, Real t);

@@ -61,14 +61,16 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
         ensureField(fluid, fields::energyRateOfAcceleration, present);
         haveAcceleration = haveAcceleration && present;
     }
-    const auto& plane = sys_.symmetryPlane();
-    checkCaseChoices(scheme_, control_, {eos_.gas(), sys_.solidCount() > 0, plane.has_value()}, c);
-    if (plane)
-        symmetry_ = SymmetryPlaneBoundary<D>(plane->axis, plane->position, kernelSupport(scheme_.kernel) * sys_.h());
+    checkCaseChoices(scheme_, control_, {eos_.gas(), sys_.solidCount() > 0, !sys_.symmetryPlanes().empty()}, c);
+    if (!sys_.symmetryPlanes().empty()) {
+        std::vector<typename SymmetryPlaneBoundary<D>::Plane> planes;
+        for (const SymmetryPlaneAt& plane : sys_.symmetryPlanes()) planes.push_back({plane.axis, plane.position});
+        symmetry_ = SymmetryPlaneBoundary<D>(planes, kernelSupport(scheme_.kernel) * sys_.h());
+    }
     bodies_.read(c, sys_, symmetry_, gravity_, scheme_);
     if (scheme_.damping)
         damping_ = DampingZone<D>::setUp(
-            fluid, gravity_, sys_.dx(), sys_.periodic(), symmetry_.axis(), scheme_.dampingWidth,
+            fluid, gravity_, sys_.dx(), sys_.periodic(), mirroredAxes(), scheme_.dampingWidth,
             scheme_.dampingRate.value_or(9 * eos_.c0 / scheme_.dampingWidth), c.system("sphSchemes").string());
     warnOfReflections(sys_.periodic(), log);
     sys_.buildCells(kernelSupport(scheme_.kernel) * sys_.h());
@@ -143,14 +145,14 @@ void Simulation<D>::forFluidNear(const Vec<D>& x, F&& f) const {
             const Label j = order ? order[k] : k;
             Vec<D> r = x - Eigen::Map<const Vec<D>>(px + j * D);
             sys_.grid().minimumImage(r);
-            if (r.squaredNorm() < support2) f(j, r, false);
+            if (r.squaredNorm() < support2) f(j, r, 0u);
         }
     });
     if (const Mirror* m = fluidImage())
         forNeighbourRanges<D>(sys_.grid(), m->cells.start(), cell, [&](Label begin, Label end) {
             for (Label k = begin; k < end; ++k) {
                 const Vec<D> r = x - Eigen::Map<const Vec<D>>(m->x.data() + k * D);
-                if (r.squaredNorm() < support2) f(static_cast<Label>(m->of[k]), r, true);
+                if (r.squaredNorm() < support2) f(static_cast<Label>(m->of[k]), r, m->mask[k]);
             }
         });
 }
@@ -160,12 +162,12 @@ Real Simulation<D>::interpolate(const std::string& name, int component, const Ve
     const ParticleSet& fluid = sys_.fluid();
     const Field& field = fluid.field(name);
     const Real *m = fluid.data(fields::mass), *rho = fluid.data(fields::density);
-    // a vector's component normal to the symmetry plane changes sign in the mirror image
-    const bool odd = field.components == D && component == symmetry_.axis();
+    // a vector's component normal to a symmetry plane changes sign in the mirror image across it
+    const bool vector = field.components == D;
     Real sum = 0, weight = 0;
-    forFluidNear(x, [&](Label j, const Vec<D>& r, bool mirrored) {
+    forFluidNear(x, [&](Label j, const Vec<D>& r, unsigned mask) {
         const Real w = passes_.W(r.norm()) * m[j] / rho[j];
-        sum += w * (mirrored && odd ? -1 : 1) * field.values[j * field.components + component];
+        sum += w * (vector ? symmetry_.sign(mask, component) : 1) * field.values[j * field.components + component];
         weight += w;
     });
     return weight > 0 ? sum / weight : std::nan("");
@@ -183,7 +185,7 @@ typename SimulationState<D>::SurfaceSample Simulation<D>::sampleSurface(const st
     const ParticleSet& fluid = sys_.fluid();
     const Real *m = fluid.data(fields::mass), *rho = fluid.data(fields::density), *p = fluid.data(fields::pressure);
     Real sumW = 0, sumPW = 0, sumVW = 0;
-    forFluidNear(x, [&](Label j, const Vec<D>& r, bool) {
+    forFluidNear(x, [&](Label j, const Vec<D>& r, unsigned) {
         const Real W = passes_.W(r.norm());
         sumW += W;
         sumPW += (p[j] + rho[j] * g.dot(r)) * W;

@@ -132,6 +132,12 @@ private:
     std::vector<Real> restingVelocity_;  // zeros: the continuity velocity of a body whose surface only slides
     SymmetryPlaneBoundary<D> symmetry_;  // off where the case has none
     using Mirror = typename SymmetryPlaneBoundary<D>::Mirror;
+    //- The axes a symmetry plane is normal to
+    std::array<bool, D> mirroredAxes() const {
+        std::array<bool, D> a{};
+        for (int d = 0; d < D; ++d) a[d] = symmetry_.mirrors(d);
+        return a;
+    }
     const Mirror* fluidImage() const { return symmetry_.fluidImage(); }
     //- The sets the symmetry plane mirrors, as they are now
     typename SymmetryPlaneBoundary<D>::Sources mirrorSources() const;
@@ -142,9 +148,9 @@ private:
     }
     DampingZone<D> damping_;
     std::size_t solidIndex(const std::string& set) const { return sys_.solidIndex(set); }
-    //- Calls f(j, r) for each fluid particle j within the kernel support of x, r = x - x_j
-    //  (nearest image), and for the mirror image of each fluid particle near the symmetry
-    //  plane, with mirrored = true and r from the image
+    //- Calls f(j, r, mask) for each fluid particle j within the kernel support of x, r = x - x_j
+    //  (nearest image, mask 0), and for the mirror images of the fluid particles near the
+    //  symmetry planes, with r from the image and mask its planes (SymmetryPlaneBoundary)
     template <class F>
     void forFluidNear(const Vec<D>& x, F&& f) const;
     //- Warn when a pressure wave from a moving body can come back from a wall before endTime

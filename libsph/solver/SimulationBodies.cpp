@@ -49,7 +49,7 @@ void Simulation<D>::warnOfReflections(const std::array<bool, D>& periodic, bool 
         Real nearest = HUGE_VAL;
         for (int a = 0; a < D; ++a) {
             if (periodic[a]) continue;
-            if (a != symmetry_.axis()) nearest = std::min(nearest, box.min[a] - water.min[a]);
+            if (!symmetry_.mirrors(a)) nearest = std::min(nearest, box.min[a] - water.min[a]);
             if (a != D - 1 || D == 1) nearest = std::min(nearest, water.max[a] - box.max[a]);
         }
         if (!std::isfinite(nearest)) continue;
@@ -133,7 +133,7 @@ SolidLoads<D> Simulation<D>::loadsOn(std::size_t k, const Vec<D>& reference) con
             imageNormalVelocity.resize(mirror->of.size());
             for (std::size_t q = 0; q < mirror->of.size(); ++q) {
                 for (int d = 0; d < D; ++d)
-                    imageNormal[q * D + d] = (d == symmetry_.axis() ? -1 : 1) * wallNormal_[mirror->of[q] * D + d];
+                    imageNormal[q * D + d] = symmetry_.sign(mirror->mask[q], d) * wallNormal_[mirror->of[q] * D + d];
                 imageNormalVelocity[q] = wallNormalVelocity_[mirror->of[q]];
             }
         }

@@ -33,6 +33,10 @@
   symmetryPlane  a column collapsing both ways in the middle of a tank (dx = 0.04 m, 0.5 s),
                run whole and as a half domain with the mirror plane: the same fronts and
                heights to 0.1%, and no particle through the plane
+  quarterDomain  a 3D column collapsing outwards in a square tank (dx = 0.05 m, 0.3 s), whole
+               and as a quarter with two symmetry planes: a quarter of the particles, the same
+               fronts to 0.1% (measured 0.05%) and height to 0.5% (0.33%: the top stands on both
+               planes, whose fluid images lack density diffusion), no particle through a plane
   gasEnergy    an ideal gas shear layer in a doubly periodic box (energy equation, strong
                artificial viscosity, 1 s): kinetic + internal energy conserved to round-off,
                momentum to round-off, kinetic energy turned into internal energy
@@ -404,6 +408,43 @@ def symmetry_plane():
     report(failures, f"half domain with the mirror plane = whole domain: fronts and heights within 0.1% ({100 * err:.3f}%)",
            err < 1e-3)
     report(failures, "no particle through the symmetry plane", (half[:, 2] > 2).all())
+
+
+def quarter_domain():
+    """A 3D column collapsing outwards in a square tank, whole and as a quarter with two symmetry
+    planes (x = 0, y = 0): the quarter's fronts and height follow the whole's."""
+    results = []
+    for quarter in (False, True):
+        c = Case(bindir, srcdir, "hydrostaticTank")  # replaced by a 3D column below
+        lo = "0, 0" if quarter else "-0.8, -0.8"
+        column = "0, 0" if quarter else "-0.25, -0.25"
+        text = (f"dimension: 3\ndx: 0.05\ntank:\n  shape: {{type: box, min: [{lo}, 0], max: [0.8, 0.8, 1]}}\n"
+                f"fluid:\n  - shape: {{type: box, min: [{column}, 0], max: [0.25, 0.25, 0.5]}}\n"
+                "latticeOrigin: [0, 0, 0]\n")
+        if quarter:
+            text += "symmetryPlanes: [{axis: x, position: 0}, {axis: y, position: 0}]\n"
+        c.write("system/sphGenerateDict", text)
+        c.write("system/sphSchemes", "kernel: wendlandC2\nhdx: 1.5\n")
+        c.write("system/controlDict", "endTime: 0.3\nwriteInterval: 0.1\n")
+        c.write("constant/fluidProperties", "rho0: 1000\nc0: 22\ngravity: [0, 0, -9.81]\n")
+        c.run("sphGenerate")
+        r = c.run("sphSolve")
+        report(failures, f"quarter domain ({'quarter' if quarter else 'whole'}): runs to the end", "End:" in r.stdout)
+        states = [c.read(f) for _, f in c.times()[1:]]
+        n = states[0]["x"].shape[0]
+        results.append([(d["x"][:, 0].max(), d["x"][:, 1].max(), d["x"][:, 2].max(), d["x"][:, :2].min()) for d in states])
+        results[-1].append(n)
+        c.clean()
+    whole, quarter = results
+    report(failures, f"quarter domain: a quarter of the particles ({quarter[-1]} of {whole[-1]})", 4 * quarter[-1] == whole[-1])
+    w, q = np.array(whole[:-1]), np.array(quarter[:-1])
+    front = np.abs(q[:, :2] / w[:, :2] - 1).max()
+    height = np.abs(q[:, 2] / w[:, 2] - 1).max()
+    # (the height differs more: the top of the column stands on both planes, where the fluid's
+    # images are solid neighbours without density diffusion)
+    report(failures, f"quarter domain = whole: fronts along x and y within 0.1% ({100 * front:.3f}%)", front < 1e-3)
+    report(failures, f"quarter domain = whole: the column's height within 0.5% ({100 * height:.3f}%)", height < 5e-3)
+    report(failures, f"quarter domain: no particle through the planes (least x, y {q[:, 3].min():.4f} m)", (q[:, 3] > 0).all())
 
 
 def gas_energy():
@@ -1103,7 +1144,7 @@ def dam_break_impact():
     c.clean()
 
 
-cases = {"freeBody3D": free_body_3d, "predictorCorrector": predictor_corrector, "dampingZone": damping_zone, "freeBody": free_body, "wedgeDrop": wedge_drop, "shearCavity": shear_cavity, "lidDrivenCavity": lid_driven_cavity, "shockTube": shock_tube, "wedgeEntry": wedge_entry, "wedgeEntryWithoutContact": lambda: wedge_entry("none"), "symmetryPlane": symmetry_plane, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "poiseuilleStress": lambda: poiseuille("stress"), "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "damBreakConvergence": dam_break_convergence, "restart": restart, "interrupt": interrupt,
+cases = {"freeBody3D": free_body_3d, "predictorCorrector": predictor_corrector, "dampingZone": damping_zone, "freeBody": free_body, "wedgeDrop": wedge_drop, "shearCavity": shear_cavity, "lidDrivenCavity": lid_driven_cavity, "shockTube": shock_tube, "wedgeEntry": wedge_entry, "wedgeEntryWithoutContact": lambda: wedge_entry("none"), "symmetryPlane": symmetry_plane, "quarterDomain": quarter_domain, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "poiseuilleStress": lambda: poiseuille("stress"), "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "damBreakConvergence": dam_break_convergence, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up, "staleResults": stale_results, "killDuringWrite": kill_during_write,
  "leavingDomain": leaving_domain,
  "wallJet": wall_jet, "damBreakImpact": dam_break_impact}
