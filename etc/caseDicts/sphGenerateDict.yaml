@@ -181,6 +181,12 @@ definitions:
           keel: {type: vector, unit: m, required: true, doc: keel point (lowest point)}
           breadth: {type: scalar, unit: m, range: "(0, inf)", required: true, doc: breadth at the top}
           deadrise: {type: scalar, unit: deg, range: "(0, 90)", required: true, doc: angle between each side and the horizontal}
+      cone:
+        doc: "cone (3D) with a vertical axis, apex down, closed by a flat top at radius R"
+        keys:
+          apex: {type: vector, unit: m, required: true, doc: the apex (lowest point)}
+          deadrise: {type: scalar, unit: deg, range: "(0, 90)", required: true, doc: angle between the cone's surface and the horizontal}
+          radius: {type: scalar, unit: m, range: "(0, inf)", required: true, doc: radius R of the top}
       stl:
         doc: >-
           a 3D solid bounded by a closed triangle mesh read from an STL (ASCII or binary) or PLY

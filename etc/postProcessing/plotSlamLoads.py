@@ -40,7 +40,9 @@ def summary(folder):
 folder = sys.argv[1]
 refs = summary(folder)
 names, force = read(os.path.join(folder, "force.csv"))
-coefficient = "C_F" if "C_F" in names else "Cs" if "Cs" in names else None
+coefficient = "C_F" if "C_F" in names else "Cs" if "Cs" in names else "C" if "C" in names else None
+sphere = "zeta_over_R" in names  # a 3D sphere: Cs against the depth over R
+threeD = sphere or coefficient == "C"
 body = os.path.basename(os.path.normpath(folder))
 case = os.path.basename(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(folder)))))
 # one colour and line style per theory, the same in every panel
@@ -62,12 +64,16 @@ for n, label in [("F_wagner", "Wagner"), ("F_vonKarman", "von Karman"), ("F_zhao
     if n in force:
         ax.plot(force["time"], force[n], label=label, **style(label))
 ax.set_xlabel("t [s]")
-ax.set_ylabel("F [N/m] (whole body, per metre of span)")
+ax.set_ylabel("F [N] (whole body)" if threeD else "F [N/m] (whole body, per metre of span)")
 ax.set_title(f"{case}: vertical force on {body}")
 ax.legend()
 if coefficient:
     ax = axes[0][1]
-    ax.plot(force["tau"], force[coefficient], color="tab:blue", lw=0.8, label="simulation")
+    abscissa = force["zeta_over_R"] if sphere else force["tau"]
+    ax.plot(abscissa, force[coefficient], color="tab:blue", lw=0.8, label="simulation")
+    for n, label in [("Cs_wagner", "Wagner"), ("Cs_vonKarman", "von Karman")]:
+        if sphere and n in force:
+            ax.plot(abscissa, force[n], label=label + " (flat disc)", **style(label))
     key = coefficient + " (window mean)"
     for reference, value, sim in refs.get(key, []):
         ax.axhline(value, label="%s %.3g" % (reference, value), **style(reference))
@@ -75,8 +81,9 @@ if coefficient:
         ax.axhline(refs[key][0][2], color="k", lw=1.5, label="window mean %.3g" % refs[key][0][2])
     if "Cs_campbellWeynberg" in force:
         ax.plot(force["tau"], force["Cs_campbellWeynberg"], label="Campbell & Weynberg", **style("Campbell & Weynberg"))
-    ax.set_xlabel("tau = t - t0 [s]")
-    ax.set_ylabel(("C_F = F / (rho V^3 tau)" if coefficient == "C_F" else "Cs = F / (0.5 rho D V^2)") + " [-]")
+    ax.set_xlabel("zeta / R = V tau / R [-]" if sphere else "tau = t - t0 [s]")
+    ax.set_ylabel({"C_F": "C_F = F / (rho V^3 tau)", "C": "C = F tan^3(beta) / (rho V^4 tau^2)"}.get(
+        coefficient, "Cs = F / (0.5 rho pi R^2 V^2)" if sphere else "Cs = F / (0.5 rho D V^2)") + " [-]")
     ax.set_title(f"{case}: slamming coefficient of {body}")
     if key in refs:
         lo = min(v for r in refs[key] for v in r[1:]) * 0.3

@@ -4,6 +4,7 @@
 #include "dictionary/Dictionary.hpp"
 #include "geometry/Box.hpp"
 #include "geometry/Circle.hpp"
+#include "geometry/Cone.hpp"
 #include "geometry/Polygon.hpp"
 #include "geometry/TriangulatedSurface.hpp"
 
@@ -70,6 +71,11 @@ std::unique_ptr<Shape<D>> makeShape(const Dictionary& entry, const std::filesyst
             shape = makePolygonal<D>(entry, type);
         else
             makePolygonal<D>(entry, type);
+    } else if (type == "cone") {
+        if constexpr (D == 3)
+            shape = std::make_unique<Cone>(entry.vector<3>("apex"), entry.scalar("deadrise"), entry.scalar("radius"));
+        else
+            entry.error("type", "'cone' is a 3D shape; this case is " + std::to_string(D) + "D");
     } else if (type == "stl") {
         if constexpr (D == 3)
             shape = makeSurface(entry, caseRoot);

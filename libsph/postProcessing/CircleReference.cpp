@@ -39,7 +39,7 @@ private:
     Real diameter_;
 };
 
-const SlammingReferenceSelector::Add<CircleReference> added("circle");
+const SlammingReferenceSelector<2>::Add<CircleReference> added("circle");
 
 }  // namespace
 

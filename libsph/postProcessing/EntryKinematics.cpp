@@ -43,8 +43,30 @@ Real EntryKinematics::linear(const std::vector<Real>& time, const std::vector<Re
     return f[k - 1] + w * (f[k] - f[k - 1]);
 }
 
+namespace {
+
+//- The velocity in words, [vx, vy(, vz)]
+template <int D>
+std::string vectorText(const Vec<D>& v) {
+    std::string s = "[";
+    for (int d = 0; d < D; ++d) s += (d ? ", " : "") + std::to_string(v[d]);
+    return s + "]";
+}
+
+//- Whether v has a sideways part (any component but the vertical, the last)
+template <int D>
+bool sideways(const Vec<D>& v, Real tolerance) {
+    for (int d = 0; d + 1 < D; ++d)
+        if (std::fabs(v[d]) > tolerance) return true;
+    return false;
+}
+
+}  // namespace
+
+template <int D>
 EntryKinematics EntryKinematics::read(const Case& c, const std::string& body, Real gap, Real endTime,
                                       bool latestRunOnly) {
+    constexpr int up = D - 1;
     const std::string file = c.constant("bodies").string();
     const Dictionary bodies = Dictionary::read(c.constant("bodies"), "bodies");
     for (const Dictionary& b : bodies.list("bodies")) {
@@ -53,6 +75,7 @@ EntryKinematics EntryKinematics::read(const Case& c, const std::string& body, Re
         const std::string type = motion.word("type");
         const std::string what = file + ": body '" + body + "': sphSlamLoads reports on vertical entries";
         if (type == "free") {
+            if (D != 2) motion.error("type", "sphSlamLoads reports on free bodies in 2D so far");
             const Vec<2> c0 = motion.vector<2>("centreOfMass");
             const FunctionObjectData record = FunctionObjectData::read(c, "bodies", latestRunOnly, body);
             const std::size_t cy = record.column("c_y"), vx = record.column("v_x"), vy = record.column("v_y"),
@@ -85,33 +108,35 @@ EntryKinematics EntryKinematics::read(const Case& c, const std::string& body, Re
                          "velocityTable, sinusoidal, free), not '" +
                              type + "'");
         if (motion.has("rotation")) motion.error("rotation", "sphSlamLoads reports on bodies in translation");
-        const auto m = makeBodyMotion<2>(motion);
+        const auto m = makeBodyMotion<D>(motion);
         if (type == "constantVelocity") {
-            const Vec<2> v = m->velocity(0);
-            if (v.x() != 0)
-                motion.error("velocity",
-                             "sphSlamLoads reports on vertical entries (velocity [0, -V], V > 0); "
-                             "the velocity is [" +
-                                 std::to_string(v.x()) + ", " + std::to_string(v.y()) + "]");
-            const Real V = -v.y(), end = std::max<Real>(endTime, 1);
+            const Vec<D> v = m->velocity(0);
+            if (sideways<D>(v, 0))
+                motion.error("velocity", std::string("sphSlamLoads reports on vertical entries (velocity ") +
+                                             (D == 2 ? "[0, -V]" : "[0, 0, -V]") + ", V > 0); the velocity is " +
+                                             vectorText<D>(v));
+            const Real V = -v[up], end = std::max<Real>(endTime, 1);
             return EntryKinematics(type, {0, end}, {V, V}, {0, 0}, {-gap, V * end - gap}, true, file);
         }
         const int intervals = 4000;
-        std::vector<Real> t{0}, speed{-m->velocity(0).y()}, acceleration{-m->acceleration(0).y()}, depth{-gap};
+        std::vector<Real> t{0}, speed{-m->velocity(0)[up]}, acceleration{-m->acceleration(0)[up]}, depth{-gap};
         for (int k = 1; k <= intervals; ++k) {
             const Real t1 = endTime * k / intervals;
-            const Vec<2> v = m->velocity(t1);
-            if (std::fabs(v.x()) > 1e-12 * std::max<Real>(1, v.norm()))
-                fail(what + " (no sideways motion); its velocity at t = " + std::to_string(t1) + " s is [" +
-                     std::to_string(v.x()) + ", " + std::to_string(v.y()) + "]");
-            depth.push_back(depth.back() - m->displacement(t.back(), t1).y());
+            const Vec<D> v = m->velocity(t1);
+            if (sideways<D>(v, 1e-12 * std::max<Real>(1, v.norm())))
+                fail(what + " (no sideways motion); its velocity at t = " + std::to_string(t1) + " s is " +
+                     vectorText<D>(v));
+            depth.push_back(depth.back() - m->displacement(t.back(), t1)[up]);
             t.push_back(t1);
-            speed.push_back(-v.y());
-            acceleration.push_back(-m->acceleration(t1).y());
+            speed.push_back(-v[up]);
+            acceleration.push_back(-m->acceleration(t1)[up]);
         }
         return EntryKinematics(type, t, speed, acceleration, depth, false, file);
     }
     bodies.error("bodies", "no motion for body '" + body + "': sphSlamLoads needs how it enters the water");
 }
+
+template EntryKinematics EntryKinematics::read<2>(const Case&, const std::string&, Real, Real, bool);
+template EntryKinematics EntryKinematics::read<3>(const Case&, const std::string&, Real, Real, bool);
 
 }  // namespace sph

@@ -1,6 +1,7 @@
 #pragma once
 // Description
-//     How a 2D body enters calm water, as sphSlamLoads needs it: its downward speed V(t) and
+//     How a body enters calm water, as sphSlamLoads needs it (2D: along -y; 3D: along -z;
+//     free bodies in 2D only so far): its downward speed V(t) and
 //     the depth zeta(t) of its lowest point below the calm free surface, from its motion in
 //     constant/bodies (the body generated at t = 0 where sphGenerateDict puts it):
 //       constantVelocity           V constant, zeta = V t - gap (gap: lowest point above the
@@ -28,6 +29,7 @@ class EntryKinematics {
 public:
     //- The entry of `body` whose lowest point is `gap` above the calm surface at t = 0, over
     //  [0, endTime]; latestRunOnly: a free body's record of the last run only
+    template <int D = 2>
     static EntryKinematics read(const Case& c, const std::string& body, Real gap, Real endTime, bool latestRunOnly);
 
     Real speed(Real t) const { return linear(time_, speed_, t); }

@@ -237,13 +237,15 @@ ForceHistory forceHistory(std::vector<Real> time, std::vector<Real> force, Real 
     return h;
 }
 
-std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& options) {
+namespace {
+
+template <int D>
+std::filesystem::path reportSlamLoadsIn(const Case& c, const SlamLoadsOptions& options) {
     namespace fs = std::filesystem;
     const Dictionary dict = Dictionary::read(c.system("slamLoadsDict"), "slamLoadsDict");
-    if (caseDimension(c) != 2) fail(c.system("sphGenerateDict").string() + ": sphSlamLoads reports on 2D sections");
-    const GenerationSpec<2> spec = GenerationSpec<2>::read(c);
+    const GenerationSpec<D> spec = GenerationSpec<D>::read(c);
     const std::string bodyName = dict.word("body");
-    const BodyShape<2>* body = nullptr;
+    const BodyShape<D>* body = nullptr;
     std::vector<std::string> names;
     for (const auto& b : spec.bodies) {
         names.push_back(b.name);
@@ -259,16 +261,20 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
     // calm free surface and first contact
     Real surface = -HUGE_VAL;
     for (const auto& region : spec.fluid)
-        surface = std::max(surface, region.freeSurface.value_or(region.shape->bounds().max.y()));
-    const Real lowest = body->shape->bounds().min.y();
-    const SymmetryPlane* plane = spec.symmetryNormalTo(0);
-    const bool half =
-        plane && body->shape->bounds().min.x() < plane->position && body->shape->bounds().max.x() > plane->position;
-    const Real factor = half ? 2 : 1;
+        surface = std::max(surface, region.freeSurface.value_or(region.shape->bounds().max[D - 1]));
+    const Real lowest = body->shape->bounds().min[D - 1];
+    // a vertical symmetry plane through the body: the case holds half of it (two: a quarter)
+    Real factor = 1;
+    for (const SymmetryPlane& plane : spec.symmetry)
+        if (plane.axis != D - 1 && body->shape->bounds().min[plane.axis] < plane.position &&
+            body->shape->bounds().max[plane.axis] > plane.position)
+            factor *= 2;
+    const bool half = factor > 1;
+    const char* perSpan = D == 2 ? "/m" : "";  // force per metre of span in 2D
 
     // what the shape's loads are compared with (SlammingReference.hpp)
     const std::string type = body->shape->type;
-    const std::unique_ptr<SlammingReference> reference = slammingReferenceFor(*body->shape);
+    const std::unique_ptr<SlammingReference> reference = slammingReferenceFor<D>(*body->shape);
 
     const auto ranges = parseTimeRanges(options.timeRanges);
     auto inRanges = [&](Real t) { return ranges.empty() || inTimeRanges(ranges, t); };
@@ -284,11 +290,12 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
     if (forces.rows.empty()) fail(forces.source + ": no samples");
     // the body's downward speed V(t) and depth zeta(t) (V tau at constant velocity)
     const EntryKinematics entry =
-        EntryKinematics::read(c, bodyName, lowest - surface, forces.rows.back()[0], options.latestRunOnly);
+        EntryKinematics::read<D>(c, bodyName, lowest - surface, forces.rows.back()[0], options.latestRunOnly);
     const Real t0 = entry.firstContact();
     const Real V = entry.speed(t0);  // at first contact
     const bool constant = entry.constantSpeed();
-    const std::size_t fp = forces.column(bodyName + ":Fp_y"), fv = forces.column(bodyName + ":Fv_y");
+    const std::string up(1, "xyz"[D - 1]);
+    const std::size_t fp = forces.column(bodyName + ":Fp_" + up), fv = forces.column(bodyName + ":Fv_" + up);
     std::vector<Real> time, force;
     for (const auto& row : forces.rows)
         if (row[0] - t0 > 0 && inRanges(row[0])) {
@@ -329,9 +336,13 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
 
     // surface pressure
     PressureFigures pressure;
-    if (dict.has("surfacePressure"))
-        pressure = pressureProfiles(recorded("surfacePressure"), dict, window, entry, *reference, rho,
-                                    body->referencePoint, surface, folder);
+    if (dict.has("surfacePressure")) {
+        if constexpr (D == 2)
+            pressure = pressureProfiles(recorded("surfacePressure"), dict, window, entry, *reference, rho,
+                                        body->referencePoint, surface, folder);
+        else
+            dict.error("surfacePressure", "in 3D sphSlamLoads reports the force only so far: remove the key");
+    }
     const Real cpMax = pressure.cpMax, sPeak = pressure.sPeak, zPeak = pressure.zPeak;
     const Stats& sprayStats = pressure.spray;
     const std::size_t sensorCount = pressure.sensorCount;
@@ -351,10 +362,11 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
             return J;
         };
         if (!wagnerForce.empty()) {
-            add("peak force [N/m]", force[peak], "von Karman 1929 momentum with V(t)", peakOf(vonKarmanForce));
-            add("peak force [N/m]", force[peak], "Wagner 1932 momentum with V(t)", peakOf(wagnerForce));
-            add("impulse [N s/m]", impulse, "von Karman 1929 momentum with V(t)", impulseOf(vonKarmanForce));
-            add("impulse [N s/m]", impulse, "Wagner 1932 momentum with V(t)", impulseOf(wagnerForce));
+            const std::string N = std::string("[N") + perSpan + "]", Ns = std::string("[N s") + perSpan + "]";
+            add("peak force " + N, force[peak], "von Karman 1929 momentum with V(t)", peakOf(vonKarmanForce));
+            add("peak force " + N, force[peak], "Wagner 1932 momentum with V(t)", peakOf(wagnerForce));
+            add("impulse " + Ns, impulse, "von Karman 1929 momentum with V(t)", impulseOf(vonKarmanForce));
+            add("impulse " + Ns, impulse, "Wagner 1932 momentum with V(t)", impulseOf(wagnerForce));
         }
     } else {
         SlammingReference::Figures figures;
@@ -377,7 +389,9 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
                   "sphSlamLoads: body '%s' (%s%s), %s, V = %g m/s%s, rho = %g kg/m^3, first contact t0 = %g s%s\n",
                   bodyName.c_str(), type.c_str(), reference->describe().c_str(), entry.motionType().c_str(), V,
                   constant ? "" : " at first contact", rho, t0,
-                  half ? "; half domain: forces doubled for the whole body" : "");
+                  !half        ? ""
+                  : factor > 2 ? "; quarter domain: forces times 4 for the whole body"
+                               : "; half domain: forces doubled for the whole body");
     text << line;
     if (!constant) {
         std::snprintf(
@@ -390,9 +404,10 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
     std::snprintf(line, sizeof line, "Samples: %zu force samples from %g to %g s; window %g to %g s (tau %g to %g s)\n",
                   time.size(), time.front(), time.back(), windowStart, windowEnd, windowStart - t0, windowEnd - t0);
     text << line;
-    std::snprintf(line, sizeof line,
-                  "Peak force %.6g N/m at t = %.6g s; impulse %.6g N s/m; rise time (10%%-90%%) %.3g s\n", force[peak],
-                  time[peak], impulse, history.riseTime);
+    std::snprintf(
+        line, sizeof line,
+        "Peak force %.6g N%s at t = %.6g s (depth %.4g m); impulse %.6g N s%s; rise time (10%%-90%%) %.3g s\n",
+        force[peak], perSpan, time[peak], entry.depth(time[peak]), impulse, perSpan, history.riseTime);
     text << line;
     if (!coefficient.empty()) {
         std::snprintf(line, sizeof line, "%s over the window: mean %.4g, standard deviation %.3g (%zu samples)\n",
@@ -429,6 +444,15 @@ std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& opt
                  "the CSV files and summary are written; set plots false in system/slamLoadsDict to skip the plots");
     }
     return folder;
+}
+
+}  // namespace
+
+std::filesystem::path reportSlamLoads(const Case& c, const SlamLoadsOptions& options) {
+    const int dimension = caseDimension(c);
+    if (dimension == 2) return reportSlamLoadsIn<2>(c, options);
+    if (dimension == 3) return reportSlamLoadsIn<3>(c, options);
+    fail(c.system("sphGenerateDict").string() + ": sphSlamLoads reports on 2D sections and 3D bodies");
 }
 
 }  // namespace sph

@@ -1,9 +1,10 @@
 #pragma once
 // Description
 //     What sphSlamLoads compares a body's loads with, by the shape of the body (its
-//     sphGenerateDict shape type): one class per shape, registered by the shape's type in
-//     SlammingReferenceSelector from its own file (WedgeReference.cpp, CircleReference.cpp;
-//     the theories themselves in SlammingTheory.hpp). A shape with no class registered is
+//     sphGenerateDict shape type and the case's dimension): one class per shape, registered by
+//     the shape's type in SlammingReferenceSelector<D> from its own file (2D: WedgeReference.cpp,
+//     CircleReference.cpp; 3D: SphereReference.cpp, ConeReference.cpp; the theories
+//     themselves in SlammingTheory.hpp). A shape with no class registered is
 //     reported without coefficients or theory (its force history, impulse, pressures).
 
 #include "dictionary/Selector.hpp"
@@ -74,13 +75,15 @@ public:
     }
 };
 
-//- The slamming references' selection table, by shape type, made from the body's shape
-using SlammingReferenceSelector = Selector<SlammingReference, const Shape<2>&>;
+//- The slamming references' selection table of each dimension, by shape type, made from the body's shape
+template <int D>
+using SlammingReferenceSelector = Selector<SlammingReference, const Shape<D>&>;
 
 //- The reference for a body's shape (a shape of no registered type: the plain report)
-inline std::unique_ptr<SlammingReference> slammingReferenceFor(const Shape<2>& shape) {
-    if (!SlammingReferenceSelector::has(shape.type)) return std::make_unique<SlammingReference>();
-    return SlammingReferenceSelector::make(shape.type, shape);
+template <int D>
+std::unique_ptr<SlammingReference> slammingReferenceFor(const Shape<D>& shape) {
+    if (!SlammingReferenceSelector<D>::has(shape.type)) return std::make_unique<SlammingReference>();
+    return SlammingReferenceSelector<D>::make(shape.type, shape);
 }
 
 }  // namespace sph

@@ -67,7 +67,7 @@ private:
     Real beta_;  // deadrise
 };
 
-const SlammingReferenceSelector::Add<WedgeReference> added("wedge");
+const SlammingReferenceSelector<2>::Add<WedgeReference> added("wedge");
 
 }  // namespace
 

@@ -38,6 +38,7 @@ BASE = {
     "poiseuilleFlow": {},
     "shearCavity": {},
     "shockTube": {},
+    "sphereEntry": {"dx": "0.025", "endTime": "0.001", "window": "[0.0002, 0.001]"},
     "wedgeDrop": {"dx": "0.0125", "endTime": "0.004", "window": "[0.001, 0.004]"},
     "wedgeEntry": {"dx": "0.04", "endTime": "0.004", "window": "[0.001, 0.004]"},
 }

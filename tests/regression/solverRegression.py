@@ -82,6 +82,9 @@
                within -12% and +3%), the turn
                about x only; as a half domain (symmetry plane through the cube, rotationX)
                the same stiffness within 3% and damping within 10%
+  sphereEntry  the sphereEntry tutorial at dx = R/10: the quarter domain's whole-body force
+               against a half domain's (5%), the sphere from an STL file against the built-in
+               sphere (2%), Cs of order one over V tau / R = 0.05-0.3 (as experiments)
   wedgeDrop    the wedgeDrop tutorial (Yettou et al.'s free 25 deg wedge, dx = 0.005 m,
                about 90 s): its velocity within 5% of the measurement to 15 ms and 12% to
                40 ms (measured 3.9%, 11.0% at 20.9 ms), the added mass its fall implies,
@@ -840,6 +843,85 @@ def wedge_entry(impact=None):
     c.clean()
 
 
+def icosphere_stl(path, centre, radius, levels):
+    """An ASCII STL of an icosphere (an icosahedron's faces split levels times), faces out."""
+    t = (1 + 5 ** 0.5) / 2
+    p = [np.array(v, float) for v in [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t),
+                                       (0, -1, -t), (0, 1, -t), (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]]
+    p = [v / np.linalg.norm(v) for v in p]
+    f = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2), (10, 7, 6),
+         (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10),
+         (8, 6, 7), (9, 8, 1)]
+    for _ in range(levels):
+        middle, g = {}, []
+        def mid(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in middle:
+                v = p[a] + p[b]
+                p.append(v / np.linalg.norm(v))
+                middle[key] = len(p) - 1
+            return middle[key]
+        for a, b, c in f:
+            ab, bc, ca = mid(a, b), mid(b, c), mid(c, a)
+            g += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        f = g
+    with open(path, "w") as out:
+        out.write("solid sphere\n")
+        for tri in f:
+            out.write(" facet normal 0 0 0\n  outer loop\n")
+            for v in tri:
+                x = np.asarray(centre) + radius * p[v]
+                out.write(f"   vertex {x[0]:.17g} {x[1]:.17g} {x[2]:.17g}\n")
+            out.write("  endloop\n endfacet\n")
+        out.write("endsolid sphere\n")
+
+
+def sphere_entry():
+    """The sphereEntry tutorial at dx = 0.01 m (R/10): as a quarter (the tutorial's two planes),
+    as a half (one plane), and with the sphere read from an STL file."""
+    def run(variant):
+        c = Case(bindir, srcdir, "sphereEntry")
+        c.edit("system/sphGenerateDict", "dx", "0.01")
+        c.edit("system/slamLoadsDict", "plots", "false")
+        if variant == "half":
+            c.edit("system/sphGenerateDict", "tank",
+                   "\n  shape: {type: box, min: [0, -0.25, 0], max: [0.25, 0.25, 0.35]}\n  openTop: true")
+            c.edit("system/sphGenerateDict", "fluid",
+                   "\n  - name: water\n    shape: {type: box, min: [0, -0.25, 0], max: [0.25, 0.25, 0.2]}")
+            c.edit("system/sphGenerateDict", "symmetryPlanes", "[{axis: x, position: 0}]")
+        if variant == "stl":
+            os.makedirs(os.path.join(c.root, "constant", "geometry"))
+            icosphere_stl(os.path.join(c.root, "constant", "geometry", "sphere.stl"), (0, 0, 0.3), 0.1, 4)
+            c.edit("system/sphGenerateDict", "bodies",
+                   "\n  - name: sphere\n    shape: {type: stl, file: constant/geometry/sphere.stl}\n"
+                   "    referencePoint: [0, 0, 0.3]")
+        c.run("sphGenerate")
+        c.run("sphSolve")
+        log = c.run("sphSlamLoads").stdout
+        data = np.loadtxt(os.path.join(c.root, "postProcessing", "sphSlamLoads", "sphere", "force.csv"),
+                          delimiter=",", comments="#", skiprows=2)
+        n = c.read("0/sphere.vtp")["x"].shape[0]
+        c.clean()
+        return data, log, n
+    quarter, log, nq = run("quarter")
+    half, loghalf, nh = run("half")
+    stl, _, ns = run("stl")
+    report(failures, "sphere entry: the quarter's forces are taken 4 times, the half's twice",
+           "quarter domain: forces times 4" in log and "half domain: forces doubled" in loghalf)
+    zeta = quarter[:, 8]
+    late = (zeta > 0.05) & (zeta < 0.3)
+    F = quarter[late, 2]
+    diff = np.sqrt(np.mean((np.interp(quarter[late, 0], half[:, 0], half[:, 2]) - F) ** 2)) / F.mean()
+    report(failures, f"sphere entry: the quarter's whole-body force follows the half's (rms {100 * diff:.1f}% < 5%)",
+           diff < 0.05)
+    diff = np.sqrt(np.mean((np.interp(quarter[late, 0], stl[:, 0], stl[:, 2]) - F) ** 2)) / F.mean()
+    report(failures, f"sphere entry: the sphere from an STL file ({ns} particles, built-in {nq}) gives the built-in's "
+           f"force (rms {100 * diff:.1f}% < 2%)", diff < 0.02)
+    Cs = quarter[late, 5]
+    report(failures, f"sphere entry: Cs of order one over V tau / R = 0.05-0.3 (mean {Cs.mean():.2f}, in [0.5, 2])",
+           0.5 < Cs.mean() < 2)
+
+
 def shock_tube():
     c = Case(bindir, srcdir, "shockTube")
     c.run("sphGenerate")
@@ -1144,7 +1226,7 @@ def dam_break_impact():
     c.clean()
 
 
-cases = {"freeBody3D": free_body_3d, "predictorCorrector": predictor_corrector, "dampingZone": damping_zone, "freeBody": free_body, "wedgeDrop": wedge_drop, "shearCavity": shear_cavity, "lidDrivenCavity": lid_driven_cavity, "shockTube": shock_tube, "wedgeEntry": wedge_entry, "wedgeEntryWithoutContact": lambda: wedge_entry("none"), "symmetryPlane": symmetry_plane, "quarterDomain": quarter_domain, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "poiseuilleStress": lambda: poiseuille("stress"), "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "damBreakConvergence": dam_break_convergence, "restart": restart, "interrupt": interrupt,
+cases = {"freeBody3D": free_body_3d, "predictorCorrector": predictor_corrector, "dampingZone": damping_zone, "freeBody": free_body, "wedgeDrop": wedge_drop, "shearCavity": shear_cavity, "lidDrivenCavity": lid_driven_cavity, "shockTube": shock_tube, "wedgeEntry": wedge_entry, "sphereEntry": sphere_entry, "wedgeEntryWithoutContact": lambda: wedge_entry("none"), "symmetryPlane": symmetry_plane, "quarterDomain": quarter_domain, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "poiseuilleStress": lambda: poiseuille("stress"), "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "damBreakConvergence": dam_break_convergence, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up, "staleResults": stale_results, "killDuringWrite": kill_during_write,
  "leavingDomain": leaving_domain,
  "wallJet": wall_jet, "damBreakImpact": dam_break_impact}

@@ -3,6 +3,7 @@
 
 #include "geometry/Box.hpp"
 #include "geometry/Circle.hpp"
+#include "geometry/Cone.hpp"
 #include "geometry/Polygon.hpp"
 #include "postProcessing/SlamLoads.hpp"
 #include "postProcessing/SlammingReference.hpp"
@@ -27,7 +28,7 @@ Polygon wedge(Real beta) {
 }  // namespace
 
 TEST(slammingReference, theWedgeAndTheCircleHaveReferences) {
-    EXPECT_EQ(SlammingReferenceSelector::names(), (std::vector<std::string>{"circle", "wedge"}));
+    EXPECT_EQ(SlammingReferenceSelector<2>::names(), (std::vector<std::string>{"circle", "wedge"}));
 }
 
 TEST(slammingReference, wedgeCoefficientTheoriesAndSurfaceHeight) {
@@ -100,4 +101,45 @@ TEST(slamLoads, forceHistoryOfAWedgeAtConstantSpeed) {
     int count = 0;
     while (std::getline(lines, line)) ++count;
     EXPECT_EQ(count, 102);  // the comment, the column names, one row per sample
+}
+
+// 3D: the sphere's Cs and the cone's self-similar coefficient; the flat-disc theories' forces
+// give their published coefficients (6.616 and 3.601 for the sphere, 256/pi^3 and 4 for the cone)
+TEST(slammingReference, sphereAndConeInThreeDimensions) {
+    EXPECT_EQ(SlammingReferenceSelector<3>::names(), (std::vector<std::string>{"circle", "cone"}));
+    const Real rho = 1000, V = 5, R = 0.1, zeta = 0.002;
+    Circle<3> sphere(Vec<3>(0, 0, 0.3), R);
+    sphere.type = "circle";
+    const auto s = slammingReferenceFor<3>(sphere);
+    const Real Fw = slamming::sphereForce(3, rho, R, V, 0, zeta), Fk = slamming::sphereForce(2, rho, R, V, 0, zeta);
+    EXPECT_NEAR(s->sample(Fw, rho, V, 0, zeta, true).coefficient, 6.616, 1e-3);
+    EXPECT_NEAR(s->sample(Fk, rho, V, 0, zeta, true).coefficient, 3.601, 1e-3);
+    EXPECT_NEAR(Fw / (0.5 * rho * M_PI * R * R * V * V), 6.616 * std::sqrt(zeta / R), 1e-3);
+    ASSERT_EQ(s->compare({}).size(), 2u);
+    EXPECT_NEAR(s->compare({})[0].referenceValue, 6.616, 1e-3);
+
+    Cone cone(Vec<3>::Zero(), 30, 0.2);
+    cone.type = "cone";
+    const auto c = slammingReferenceFor<3>(cone);
+    const Real beta = M_PI / 6, tau = 0.001;
+    const Real Fc = 256 / std::pow(M_PI, 3) * rho * std::pow(V, 4) * tau * tau / std::pow(std::tan(beta), 3);
+    const auto sample = c->sample(Fc, rho, V, 0, V * tau, true);
+    EXPECT_NEAR(sample.coefficient, 8.2565, 1e-3);
+    EXPECT_NEAR(sample.wagner, Fc, 1e-9 * Fc);
+    EXPECT_NEAR(sample.vonKarman / Fc, 4 / 8.2565, 1e-4);
+    // at a varying speed the momentum form adds (4/3) rho c^3 dV/dt
+    const Real c3 = std::pow(4 / M_PI * V * tau / std::tan(beta), 3);
+    EXPECT_NEAR(c->sample(Fc, rho, V, -100, V * tau, false).wagner, Fc - 4.0 / 3.0 * rho * c3 * 100, 1e-9 * Fc);
+}
+
+// the cone's signed distance is that of its meridional section: the apex, the slanted face, the top
+TEST(slammingReference, coneShape) {
+    const Cone cone(Vec<3>(0, 0, 1), 30, 0.2);
+    const Real t = std::tan(M_PI / 6), H = 0.2 * t;
+    EXPECT_NEAR(cone.signedDistance(Vec<3>(0, 0, 0.9)), 0.1, 1e-12);  // below the apex
+    EXPECT_NEAR(cone.signedDistance(Vec<3>(0.06, 0.08, 1 + 0.1 * t)), 0, 1e-12);  // on the face, r = 0.1
+    EXPECT_NEAR(cone.signedDistance(Vec<3>(0, 0, 1.05)), -0.05 * std::cos(M_PI / 6), 1e-12);  // inside, on the axis
+    EXPECT_NEAR(cone.signedDistance(Vec<3>(0.05, 0, 1 + H + 0.01)), 0.01, 1e-12);  // above the top
+    EXPECT_NEAR(cone.volume(), M_PI * 0.04 * H / 3, 1e-15);
+    EXPECT_NEAR((cone.centroid() - Vec<3>(0, 0, 1 + 0.75 * H)).norm(), 0, 1e-15);
 }
