@@ -118,10 +118,12 @@ keys:
           optional: true
           doc: >-
             how the body's particle layers are laid: conforming - rows parallel to the surface at
-            (k + 1/2) dx inside it, spaced about dx along it (2D; a smooth surface, so pressure on a
+            (k + 1/2) dx inside it, spaced about dx along it (a smooth surface, so pressure on a
             slanted face is free of the staircase's noise); lattice - the points of the fluid
-            lattice inside the body (a staircase on slanted faces). Absent - conforming in 2D,
-            lattice in 3D
+            lattice inside the body (a staircase on slanted faces). In 3D conforming layers are
+            made for the sphere (circle) and the cone (rings about their vertical axis, mirror-
+            symmetric in the vertical planes through it). Absent - conforming where the shape
+            offers it (2D; the 3D sphere and cone), else lattice
   periodic:
     type: wordList
     default: []

@@ -127,10 +127,13 @@ GenerationSpec<D> GenerationSpec<D>::read(const Case& c) {
             body.error("name", "'" + b.name + "' is the name of a particle set the generator makes; choose another");
         b.shape = readShape<D>(body, "shape", dx, c.root());
         b.referencePoint = body.has("referencePoint") ? body.vector<D>("referencePoint") : b.shape->centroid();
-        b.conforming = body.has("particles") ? body.word("particles") == "conforming" : D == 2;
         // (asked with a coarse spacing: the whole curve at dx may be vast when dx is a typo)
-        if (b.conforming && b.shape->innerCurve(0.5 * dx, std::max<Real>(dx, b.shape->featureSize())).empty())
-            body.error("particles", "conforming layers are available for 2D shapes only; use lattice");
+        const bool offered = !b.shape->innerCurve(0.5 * dx, std::max<Real>(dx, b.shape->featureSize())).empty();
+        b.conforming = body.has("particles") ? body.word("particles") == "conforming" : offered;
+        if (b.conforming && !offered)
+            body.error("particles",
+                       "conforming layers are available for 2D shapes and, in 3D, for the sphere and "
+                       "the cone; use lattice");
         spec.bodies.push_back(std::move(b));
     }
 

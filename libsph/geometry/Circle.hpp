@@ -4,6 +4,7 @@
 // Usage
 //     {type: circle, centre: [x, y], radius: R}   [m]
 
+#include "geometry/Revolve.hpp"
 #include "geometry/Shape.hpp"
 
 #include <cmath>
@@ -27,9 +28,13 @@ public:
     }
     Real featureSize() const override { return 2 * radius_; }
     Vec<D> centroid() const override { return centre_; }
-    //- A ring of radius R - depth, its points symmetric about the vertical through the centre
+    //- A ring of radius R - depth, its points symmetric about the vertical through the centre;
+    //  in 3D the sphere of radius R - depth, that ring's right half revolved about the vertical
     std::vector<Vec<D>> innerCurve(Real depth, Real spacing) const override {
-        if constexpr (D != 2) {
+        if constexpr (D == 3) {
+            const Circle<2> section(Vec<2>(0, centre_.z()), radius_);
+            return revolveAboutVerticalAxis(section.innerCurve(depth, spacing), centre_.x(), centre_.y(), spacing);
+        } else if constexpr (D != 2) {
             return Shape<D>::innerCurve(depth, spacing);
         } else {
             const Real r = radius_ - depth;

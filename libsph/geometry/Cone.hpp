@@ -8,6 +8,7 @@
 //     {type: cone, apex: [x, y, z], deadrise: 30, radius: R}   [m, deg]
 
 #include "geometry/Polygon.hpp"
+#include "geometry/Revolve.hpp"
 #include "geometry/Shape.hpp"
 
 #include <cmath>
@@ -32,6 +33,12 @@ public:
     Real volume() const override { return M_PI * radius_ * radius_ * height() / 3; }
     Real featureSize() const override { return std::min(2 * radius_, height()); }
     Vec<3> centroid() const override { return apex_ + Vec<3>(0, 0, 0.75 * height()); }
+    //- The surface depth inside: the meridional section's offset points revolved about the axis
+    std::vector<Vec<3>> innerCurve(Real depth, Real spacing) const override {
+        std::vector<Vec<2>> section = section_.innerCurve(depth, spacing);
+        for (Vec<2>& s : section) s.y() += apex_.z();
+        return revolveAboutVerticalAxis(section, apex_.x(), apex_.y(), spacing);
+    }
     Real deadrise() const { return beta_; }
     Real radius() const { return radius_; }
 

@@ -31,6 +31,7 @@ TIMEOUT = 30  # seconds per application run
 # what makes each tutorial's base case small: sphGenerateDict dx, and for the slamming
 # cases a short run with the sphSlamLoads window inside it
 BASE = {
+    "coneEntry": {"dx": "0.025", "endTime": "0.002", "window": "[0.0005, 0.002]"},
     "cylinderEntry": {"dx": "0.04", "endTime": "0.004", "window": "[0.001, 0.004]"},
     "damBreak": {"dx": "0.1"},
     "hydrostaticTank": {"dx": "0.1"},

@@ -84,7 +84,10 @@
                the same stiffness within 3% and damping within 10%
   sphereEntry  the sphereEntry tutorial at dx = R/10: the quarter domain's whole-body force
                against a half domain's (5%), the sphere from an STL file against the built-in
-               sphere (2%), Cs of order one over V tau / R = 0.05-0.3 (as experiments)
+               sphere with lattice layers (2%), Cs of order one over V tau / R = 0.05-0.3 (as
+               experiments)
+  coneEntry    the coneEntry tutorial at dx = 0.01 m: C = F tan^3(beta)/(rho V^4 t^2) between von
+               Karman's and Wagner's flat discs, drifting less than 10% over the window
   wedgeDrop    the wedgeDrop tutorial (Yettou et al.'s free 25 deg wedge, dx = 0.005 m,
                about 90 s): its velocity within 5% of the measurement to 15 ms and 12% to
                40 ms (measured 3.9%, 11.0% at 20.9 ms), the added mass its fall implies,
@@ -878,7 +881,8 @@ def icosphere_stl(path, centre, radius, levels):
 
 def sphere_entry():
     """The sphereEntry tutorial at dx = 0.01 m (R/10): as a quarter (the tutorial's two planes),
-    as a half (one plane), and with the sphere read from an STL file."""
+    as a half (one plane), and with the sphere read from an STL file against the built-in one
+    with the same lattice layers (the built-in's default layers are surface-conforming)."""
     def run(variant):
         c = Case(bindir, srcdir, "sphereEntry")
         c.edit("system/sphGenerateDict", "dx", "0.01")
@@ -889,6 +893,10 @@ def sphere_entry():
             c.edit("system/sphGenerateDict", "fluid",
                    "\n  - name: water\n    shape: {type: box, min: [0, -0.25, 0], max: [0.25, 0.25, 0.2]}")
             c.edit("system/sphGenerateDict", "symmetryPlanes", "[{axis: x, position: 0}]")
+        if variant == "lattice":
+            c.edit("system/sphGenerateDict", "bodies",
+                   "\n  - name: sphere\n    shape: {type: circle, centre: [0, 0, 0.3], radius: 0.1}\n"
+                   "    referencePoint: [0, 0, 0.3]\n    particles: lattice")
         if variant == "stl":
             os.makedirs(os.path.join(c.root, "constant", "geometry"))
             icosphere_stl(os.path.join(c.root, "constant", "geometry", "sphere.stl"), (0, 0, 0.3), 0.1, 4)
@@ -906,6 +914,7 @@ def sphere_entry():
     quarter, log, nq = run("quarter")
     half, loghalf, nh = run("half")
     stl, _, ns = run("stl")
+    lattice, _, nl = run("lattice")
     report(failures, "sphere entry: the quarter's forces are taken 4 times, the half's twice",
            "quarter domain: forces times 4" in log and "half domain: forces doubled" in loghalf)
     zeta = quarter[:, 8]
@@ -914,12 +923,35 @@ def sphere_entry():
     diff = np.sqrt(np.mean((np.interp(quarter[late, 0], half[:, 0], half[:, 2]) - F) ** 2)) / F.mean()
     report(failures, f"sphere entry: the quarter's whole-body force follows the half's (rms {100 * diff:.1f}% < 5%)",
            diff < 0.05)
-    diff = np.sqrt(np.mean((np.interp(quarter[late, 0], stl[:, 0], stl[:, 2]) - F) ** 2)) / F.mean()
-    report(failures, f"sphere entry: the sphere from an STL file ({ns} particles, built-in {nq}) gives the built-in's "
-           f"force (rms {100 * diff:.1f}% < 2%)", diff < 0.02)
+    FL = np.interp(quarter[late, 0], lattice[:, 0], lattice[:, 2])
+    diff = np.sqrt(np.mean((np.interp(quarter[late, 0], stl[:, 0], stl[:, 2]) - FL) ** 2)) / FL.mean()
+    report(failures, f"sphere entry: the sphere from an STL file ({ns} particles, built-in {nl}, lattice layers both) "
+           f"gives the built-in's force (rms {100 * diff:.1f}% < 2%)", diff < 0.02)
     Cs = quarter[late, 5]
     report(failures, f"sphere entry: Cs of order one over V tau / R = 0.05-0.3 (mean {Cs.mean():.2f}, in [0.5, 2])",
            0.5 < Cs.mean() < 2)
+
+
+def cone_entry():
+    """The coneEntry tutorial at dx = 0.01 m: the self-similar coefficient between the flat-disc
+    theories (von Karman from below, Wagner from above) and drifting little over the window."""
+    c = Case(bindir, srcdir, "coneEntry")
+    c.edit("system/sphGenerateDict", "dx", "0.01")
+    c.edit("system/slamLoadsDict", "plots", "false")
+    c.run("sphGenerate")
+    c.run("sphSolve")
+    log = c.run("sphSlamLoads").stdout
+    data = np.loadtxt(os.path.join(c.root, "postProcessing", "sphSlamLoads", "cone", "force.csv"),
+                      delimiter=",", comments="#", skiprows=2)
+    c.clean()
+    t, C = data[:, 0], data[:, 3]
+    first, second = C[(t >= 0.0045) & (t < 0.00675)].mean(), C[(t >= 0.00675) & (t <= 0.009)].mean()
+    mean = C[(t >= 0.0045) & (t <= 0.009)].mean()
+    report(failures, "cone entry: the quarter's force taken 4 times", "quarter domain: forces times 4" in log)
+    report(failures, f"cone entry: C = F tan^3(beta)/(rho V^4 t^2) over 4.5-9 ms ({mean:.2f}) between von Karman (4) "
+           f"and Wagner (8.256)", 4 < mean < 8.256)
+    report(failures, f"cone entry: C drifts {100 * (second / first - 1):+.1f}% from 4.5-6.75 to 6.75-9 ms "
+           "(within 10% at this spacing)", abs(second / first - 1) < 0.10)
 
 
 def shock_tube():
@@ -1226,7 +1258,7 @@ def dam_break_impact():
     c.clean()
 
 
-cases = {"freeBody3D": free_body_3d, "predictorCorrector": predictor_corrector, "dampingZone": damping_zone, "freeBody": free_body, "wedgeDrop": wedge_drop, "shearCavity": shear_cavity, "lidDrivenCavity": lid_driven_cavity, "shockTube": shock_tube, "wedgeEntry": wedge_entry, "sphereEntry": sphere_entry, "wedgeEntryWithoutContact": lambda: wedge_entry("none"), "symmetryPlane": symmetry_plane, "quarterDomain": quarter_domain, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "poiseuilleStress": lambda: poiseuille("stress"), "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "damBreakConvergence": dam_break_convergence, "restart": restart, "interrupt": interrupt,
+cases = {"freeBody3D": free_body_3d, "predictorCorrector": predictor_corrector, "dampingZone": damping_zone, "freeBody": free_body, "wedgeDrop": wedge_drop, "shearCavity": shear_cavity, "lidDrivenCavity": lid_driven_cavity, "shockTube": shock_tube, "wedgeEntry": wedge_entry, "sphereEntry": sphere_entry, "coneEntry": cone_entry, "wedgeEntryWithoutContact": lambda: wedge_entry("none"), "symmetryPlane": symmetry_plane, "quarterDomain": quarter_domain, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "poiseuilleStress": lambda: poiseuille("stress"), "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "damBreakConvergence": dam_break_convergence, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up, "staleResults": stale_results, "killDuringWrite": kill_during_write,
  "leavingDomain": leaving_domain,
  "wallJet": wall_jet, "damBreakImpact": dam_break_impact}

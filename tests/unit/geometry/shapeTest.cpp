@@ -2,6 +2,7 @@
 
 #include "geometry/Box.hpp"
 #include "geometry/Circle.hpp"
+#include "geometry/Cone.hpp"
 #include "geometry/Polygon.hpp"
 
 #include <gtest/gtest.h>
@@ -63,4 +64,32 @@ TEST(shape, selfIntersectingPolygonIsDetected) {
     EXPECT_TRUE(Polygon({{0, 0}, {1, 1}, {1, 0}, {0, 1}}).selfIntersecting());  // a bow tie
     EXPECT_FALSE(Polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}).selfIntersecting());
     EXPECT_FALSE(Polygon(wedgeVertices(Vec<2>(0, 0), 1, 20)).selfIntersecting());
+}
+
+// the 3D sphere's and cone's conforming layers: on the surface depth inside, about dx apart
+// (the sphere's area over dx^2 within 10%), and mirror-symmetric in the planes x = x0, y = y0
+TEST(shape, sphereAndConeLayersAreSymmetricSurfacesOfRevolution) {
+    const Real dx = 0.01, depth = 0.5 * dx;
+    const Circle<3> sphere(Vec<3>(0.2, -0.1, 0.3), 0.1);
+    const Cone cone(Vec<3>(0.2, -0.1, 0.0), 30, 0.1);
+    for (const Shape<3>* shape : {static_cast<const Shape<3>*>(&sphere), static_cast<const Shape<3>*>(&cone)}) {
+        const std::vector<Vec<3>> points = shape->innerCurve(depth, dx);
+        ASSERT_FALSE(points.empty());
+        auto has = [&](const Vec<3>& q) {
+            for (const Vec<3>& p : points)
+                if ((p - q).norm() < 1e-12) return true;
+            return false;
+        };
+        Real closest = HUGE_VAL;
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const Vec<3>& p = points[i];
+            EXPECT_NEAR(shape->signedDistance(p), -depth, 1e-9);
+            EXPECT_TRUE(has(Vec<3>(0.4 - p.x(), p.y(), p.z())));  // mirrored in x = 0.2
+            EXPECT_TRUE(has(Vec<3>(p.x(), -0.2 - p.y(), p.z())));  // mirrored in y = -0.1
+            for (std::size_t j = 0; j < i; ++j) closest = std::min(closest, (points[j] - p).norm());
+        }
+        EXPECT_GT(closest, 0.5 * dx);
+    }
+    const Real r = 0.1 - depth;
+    EXPECT_NEAR(sphere.innerCurve(depth, dx).size() / (4 * M_PI * r * r / (dx * dx)), 1, 0.1);
 }
