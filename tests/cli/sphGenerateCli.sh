@@ -45,6 +45,50 @@ mv constant/fluidProperties props
 failing "missing file" "constant/fluidProperties"
 mv props constant/fluidProperties
 
+# 3D bodies from surface meshes: a missing file, an open mesh, a body outside the tank
+cube() {  # cube FILE SKIP: the unit cube's 12 facets facing out as ASCII STL, facet SKIP left out
+    local f=0
+    echo "solid cube" > "$1"
+    while read -r a b c; do
+        f=$((f + 1)); [ "$f" = "$2" ] && continue
+        printf ' facet normal 0 0 0\n  outer loop\n   vertex %s\n   vertex %s\n   vertex %s\n  endloop\n endfacet\n' \
+            "$a" "$b" "$c" >> "$1"
+    done <<'FACETS'
+0,0,0 0,1,0 1,1,0
+0,0,0 1,1,0 1,0,0
+0,0,1 1,0,1 1,1,1
+0,0,1 1,1,1 0,1,1
+0,0,0 1,0,0 1,0,1
+0,0,0 1,0,1 0,0,1
+0,1,0 0,1,1 1,1,1
+0,1,0 1,1,1 1,1,0
+0,0,0 0,0,1 0,1,1
+0,0,0 0,1,1 0,1,0
+1,0,0 1,1,0 1,1,1
+1,0,0 1,1,1 1,0,1
+FACETS
+    echo "endsolid cube" >> "$1"
+    sed -i 's/,/ /g' "$1"
+}
+sphCloneCase "$src/tutorials/sphereEntry" "$work/hull" > /dev/null || exit 1
+cd "$work/hull" || exit 1
+mkdir -p constant/geometry
+cube constant/geometry/box.stl 0
+sed -i 's/^dx: .*/dx: 0.025/' system/sphGenerateDict
+sed -i 's|    shape: {type: circle, centre: \[0, 0, 0.3\], radius: 0.1}|    shape: {type: stl, file: constant/geometry/box.stl, scale: 0.1, translate: [0, 0, 0.22]}|' system/sphGenerateDict
+sphGenerate > out 2>&1; rc=$?
+check "an STL body: sphGenerate succeeds" "[ $rc -eq 0 ] && [ -f 0/sphere.vtp ] || { cat out; false; }"
+before=$(sum)
+cp system/sphGenerateDict good
+sed -i 's|constant/geometry/box.stl|constant/geometry/none.stl|' system/sphGenerateDict
+failing "a missing STL file" "'bodies[0].shape.file': cannot read ./constant/geometry/none.stl: no such file"
+cube constant/geometry/open.stl 5
+sed -i 's|constant/geometry/box.stl|constant/geometry/open.stl|' system/sphGenerateDict
+failing "an open mesh" "the surface is not closed: 3 edges with a triangle on one side only"
+sed -i 's|translate: \[0, 0, 0.22\]|translate: [0.2, 0.2, 0.1]|' system/sphGenerateDict
+failing "a body in the tank's wall" "body 'sphere' reaches into the tank wall"
+cd "$work/case" || exit 1
+
 sphGenerate -help > out; rc=$?
 check "-help exits 0 and shows -case" "[ $rc -eq 0 ] && grep -q -- '-case DIR' out"
 sphGenerate -cse . > out 2> err; rc=$?
