@@ -111,6 +111,39 @@ keys:
             name: {type: word, default: forces, doc: name of the output folder and file}
             sets: {type: wordList, default: [], doc: "wall and body sets ([] - all of them)"}
             writeInterval: {type: scalar, unit: s, range: "(0, inf)", optional: true, doc: "simulated time between samples (absent - every step)"}
+        hullPressure:
+          doc: >-
+            3D: the pressure on a body's surface given as a triangle mesh (STL or PLY, placed as the
+            body was generated), at each face's centroid, moving with the body, to <name>.dat (the
+            wetted area and the pressure force -sum p n A, in all and per patch) and as a series of
+            the surface (surface/*.vtp, <name>.pvd: p, Cp and wet per face) for ParaView; faces on the
+            removed side of a symmetry plane are left out
+          keys:
+            name: {type: word, default: hullPressure, doc: name of the output folder and file}
+            body: {type: word, required: true, doc: the body (or wall) set the surface belongs to}
+            surface:
+              type: dict
+              required: true
+              doc: the surface mesh, as the stl shape of sphGenerateDict reads it
+              keys:
+                file: {type: word, required: true, doc: "the mesh file, relative to the case (e.g. constant/geometry/hull.stl)"}
+                scale: {type: scalar, default: 1, doc: "factor on the file's coordinates; negative mirrors"}
+                rotate: {type: vector, unit: deg, default: [0, 0, 0], doc: "turns about x, then y, then z through the origin, after scaling"}
+                translate: {type: vector, unit: m, default: [0, 0, 0], doc: "shift after scaling and turning"}
+            patches:
+              type: list
+              default: []
+              doc: named groups of faces, those whose centroid lies in a box (at zero displacement), with their own wetted area and force
+              element:
+                type: dict
+                keys:
+                  name: {type: word, required: true, doc: the patch's name in the table}
+                  min: {type: vector, unit: m, required: true, doc: lower corner of the box}
+                  max: {type: vector, unit: m, required: true, doc: upper corner of the box}
+            wetThreshold: {type: scalar, range: "(0, 1)", default: 0.15, doc: "a face is wetted where the fluid's kernel sum at its centroid is at least this; a dry face reads p = 0"}
+            referenceSpeed: {type: scalar, unit: m/s, range: "(0, inf)", optional: true, doc: "V of Cp = p / (0.5 rho0 V^2) on the surface files (absent - no Cp)"}
+            writeInterval: {type: scalar, unit: s, range: "(0, inf)", optional: true, doc: "simulated time between the table's samples (absent - every step)"}
+            surfaceWriteInterval: {type: scalar, unit: s, range: "(0, inf)", optional: true, doc: "simulated time between the surface files (absent - controlDict's writeInterval)"}
         surfacePressure:
           doc: >-
             pressure at sensors on the surface of a body (or wall) that move with it, extrapolated

@@ -36,6 +36,11 @@ public:
     virtual int components(const std::string& field, const std::string& where) const = 0;
     //- Whether x lies in the domain the particles may occupy
     virtual bool inDomain(const Vec<D>& x) const = 0;
+    //- Whether x lies on the side of the symmetry planes the case holds (everywhere without planes)
+    virtual bool onKeptSide(const Vec<D>& x) const {
+        (void)x;
+        return true;
+    }
     //- The wall and body sets
     virtual std::vector<std::string> solidNames() const = 0;
     //- Force and moment of the fluid on a wall or body set (moment about its referencePoint)

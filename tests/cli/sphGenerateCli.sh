@@ -87,6 +87,17 @@ sed -i 's|constant/geometry/box.stl|constant/geometry/open.stl|' system/sphGener
 failing "an open mesh" "the surface is not closed: 3 edges with a triangle on one side only"
 sed -i 's|translate: \[0, 0, 0.22\]|translate: [0.2, 0.2, 0.1]|' system/sphGenerateDict
 failing "a body in the tank's wall" "body 'sphere' reaches into the tank wall"
+# hullPressure on that body: a surface file that is missing, a patch that holds no face
+cp system/controlDict controlDict.good
+printf '  - {type: hullPressure, body: sphere, surface: {file: constant/geometry/none.stl}}\n' >> system/controlDict
+sphSolve -dryRun > out 2> err; rc=$?
+check "hullPressure: a missing surface file: non-zero exit and the key" "[ $rc -ne 0 ] && grep -qF \"'functions[1].surface.file': cannot read\" err"
+cp controlDict.good system/controlDict
+printf '  - {type: hullPressure, body: sphere, surface: {file: constant/geometry/box.stl, scale: 0.1, translate: [0, 0, 0.22]}, patches: [{name: keel, min: [1, 1, 1], max: [2, 2, 2]}]}\n' >> system/controlDict
+sphSolve -dryRun > out 2> err; rc=$?
+check "hullPressure: a patch that holds no face: non-zero exit and the patch" "[ $rc -ne 0 ] && grep -qF \"patch 'keel' holds no face\" err"
+check "hullPressure: nothing written by the failed runs" "[ \"\$(sum)\" = \"$before\" ] && [ ! -e postProcessing ]"
+cp controlDict.good system/controlDict
 cd "$work/case" || exit 1
 
 sphGenerate -help > out; rc=$?

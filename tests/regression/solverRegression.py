@@ -131,6 +131,7 @@
 Usage: solverRegression.py <bin dir> <source dir> <test>
 """
 import os
+import re
 import shutil
 import signal
 import glob
@@ -139,6 +140,8 @@ import sys
 import time
 
 import numpy as np
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.util.numpy_support import vtk_to_numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from caseTools import Case, StaleResult, report, run_ids, shepard, sphinxsys_front, surge_front  # noqa: E402
@@ -879,6 +882,32 @@ def icosphere_stl(path, centre, radius, levels):
         out.write("endsolid sphere\n")
 
 
+def hull_pressure(c):
+    """The hullPressure function object of a sphere entry: its surface series reads back with
+    VTK's readers, and its pressure force follows the forces function object's."""
+    folder = os.path.join(c.root, "postProcessing", "hullPressure", "0")
+    series = open(os.path.join(folder, "hullPressure.pvd")).read()
+    files = re.findall(r'file="([^"]+)"', series)
+    r = vtkXMLPolyDataReader()
+    r.SetFileName(os.path.join(folder, files[-1]))
+    r.Update()
+    surface = r.GetOutput()
+    cd = surface.GetCellData()
+    names = sorted(cd.GetArrayName(i) for i in range(cd.GetNumberOfArrays()))
+    wet = vtk_to_numpy(cd.GetArray("wet"))
+    report(failures, f"hull pressure: {len(files)} surface files in the series, the last with {surface.GetNumberOfCells()} "
+           f"faces and p, Cp, wet ({int(wet.sum())} wet)", len(files) == 4 and names == ["Cp", "p", "wet"]
+           and surface.GetNumberOfCells() > 1000 and 0 < wet.sum() < surface.GetNumberOfCells())
+    hull = np.array([[float(x) for x in l.split()] for l in c.lines(os.path.join(folder, "hullPressure.dat"))
+                     if not l.startswith("#")])
+    forces = np.array([[float(x) for x in l.split()] for l in
+                       c.lines(os.path.join("postProcessing", "forces", "0", "forces.dat")) if not l.startswith("#")])
+    s = hull[:, 0] > 0.001
+    ratio = hull[s, 4].mean() / np.interp(hull[s, 0], forces[:, 0], forces[:, 3]).mean()
+    report(failures, f"hull pressure: the faces' pressure force over 1-6 ms {100 * (ratio - 1):+.0f}% from the forces "
+           "function object's (within 30% at dx = R/10)", abs(ratio - 1) < 0.3)
+
+
 def sphere_entry():
     """The sphereEntry tutorial at dx = 0.01 m (R/10): as a quarter (the tutorial's two planes),
     as a half (one plane), and with the sphere read from an STL file against the built-in one
@@ -903,8 +932,14 @@ def sphere_entry():
             c.edit("system/sphGenerateDict", "bodies",
                    "\n  - name: sphere\n    shape: {type: stl, file: constant/geometry/sphere.stl}\n"
                    "    referencePoint: [0, 0, 0.3]")
+            c.edit("system/controlDict", "functions",
+                   "\n  - {type: forces, sets: [sphere], writeInterval: 2.0e-5}\n"
+                   "  - {type: hullPressure, body: sphere, surface: {file: constant/geometry/sphere.stl}, "
+                   "referenceSpeed: 5, surfaceWriteInterval: 0.002}")
         c.run("sphGenerate")
         c.run("sphSolve")
+        if variant == "stl":
+            hull_pressure(c)
         log = c.run("sphSlamLoads").stdout
         data = np.loadtxt(os.path.join(c.root, "postProcessing", "sphSlamLoads", "sphere", "force.csv"),
                           delimiter=",", comments="#", skiprows=2)
