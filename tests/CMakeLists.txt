@@ -74,13 +74,14 @@ add_test(NAME dictionaryReferenceUpToDate
          COMMAND sh -c "SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphDictionaryDoc' | diff -u '${PROJECT_SOURCE_DIR}/etc/doc/dictionaries.md' - && echo up to date")
 
 # Every tutorial's dictionaries are valid, its particles generate and the solver sets it up
-# (sphSolve -dryRun), in a copy of the case
+# (sphSolve -dryRun), in a copy of the case (a tutorial's makeGeometry.py, where it has one,
+# writes its surface meshes first, as its Allrun does)
 file(GLOB SPH_TUTORIALS LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/tutorials/*)
 foreach(tutorial ${SPH_TUTORIALS})
   if(EXISTS ${tutorial}/system/sphGenerateDict)
     get_filename_component(name ${tutorial} NAME)
     add_test(NAME tutorial_${name}_setup
-             COMMAND sh -c "d=$(mktemp -d) && cp -r '${tutorial}/system' '${tutorial}/constant' \"$d\" && SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphGenerate' -case \"$d\" && SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphSolve' -case \"$d\" -dryRun; s=$?; rm -rf \"$d\"; exit $s")
+             COMMAND sh -c "d=$(mktemp -d) && cp -r '${tutorial}/system' '${tutorial}/constant' \"$d\" && { [ ! -f '${tutorial}/makeGeometry.py' ] || { cp '${tutorial}/makeGeometry.py' \"$d\" && /usr/bin/python3 \"$d/makeGeometry.py\" > /dev/null; }; } && SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphGenerate' -case \"$d\" && SPH_ETC='${PROJECT_SOURCE_DIR}/etc' '${CMAKE_BINARY_DIR}/bin/sphSolve' -case \"$d\" -dryRun; s=$?; rm -rf \"$d\"; exit $s")
   endif()
 endforeach()
 

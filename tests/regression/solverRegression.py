@@ -88,6 +88,9 @@
                experiments)
   coneEntry    the coneEntry tutorial at dx = 0.01 m: C = F tan^3(beta)/(rho V^4 t^2) between von
                Karman's and Wagner's flat discs, drifting less than 10% over the window
+  hullEntry    the hullEntry tutorial (a finite 30 deg wedge from an STL file) at dx = 0.02 m: the
+               whole wedge's C_F per metre within the 2D theories, the end strip loaded less than
+               the mid-length one, the surface's pressure force within 30% of the pair terms'
   wedgeDrop    the wedgeDrop tutorial (Yettou et al.'s free 25 deg wedge, dx = 0.005 m,
                about 90 s): its velocity within 5% of the measurement to 15 ms and 12% to
                40 ms (measured 3.9%, 11.0% at 20.9 ms), the added mass its fall implies,
@@ -989,6 +992,34 @@ def cone_entry():
            "(within 10% at this spacing)", abs(second / first - 1) < 0.10)
 
 
+def hull_entry():
+    """The hullEntry tutorial (a finite wedge from an STL file, quarter domain) at dx = 0.02 m:
+    the whole wedge's force per metre within the 2D theories, the end strip loaded less than the
+    mid-length strip, the surface's pressure force near the forces function object's."""
+    c = Case(bindir, srcdir, "hullEntry")
+    c.edit("system/sphGenerateDict", "dx", "0.02")
+    c.edit("system/slamLoadsDict", "plots", "false")
+    subprocess.run(["/usr/bin/python3", os.path.join(c.root, "makeGeometry.py")], check=True, capture_output=True)
+    c.run("sphGenerate")
+    c.run("sphSolve")
+    c.run("sphSlamLoads")
+    for name in ("hullPressure.dat", "forces.dat"):  # this run's tables only
+        c.lines(os.path.join("postProcessing", "hullPressure" if name[0] == "h" else "forces", "0", name))
+    out = subprocess.run(["/usr/bin/python3", os.path.join(c.root, "sectionalForce.py")], cwd=c.root, check=True,
+                         capture_output=True, text=True).stdout
+    value = {k: float(re.search(k + r"[^\d]*([\d.]+)", out).group(1)) for k in
+             ("mid-length strip", "end strip", r"whole wedge / length \(hullPressure\)", r"whole wedge / length \(forces\)")}
+    mid, end = value["mid-length strip"], value["end strip"]
+    whole, surface = value[r"whole wedge / length \(forces\)"], value[r"whole wedge / length \(hullPressure\)"]
+    c.clean()
+    report(failures, f"hull entry: the whole wedge's C_F per metre {whole:.2f} between the 2D von Karman (9.42) and "
+           "Wagner (23.25)", 9.42 < whole < 23.25)
+    report(failures, f"hull entry: the end strip carries less than the mid-length strip (C_F {end:.2f} < 0.6 x {mid:.2f})",
+           end < 0.6 * mid)
+    report(failures, f"hull entry: the surface's pressure force {100 * (surface / whole - 1):+.0f}% from the forces "
+           "function object's (within 30% at dx = 0.02 m)", abs(surface / whole - 1) < 0.3)
+
+
 def shock_tube():
     c = Case(bindir, srcdir, "shockTube")
     c.run("sphGenerate")
@@ -1293,7 +1324,7 @@ def dam_break_impact():
     c.clean()
 
 
-cases = {"freeBody3D": free_body_3d, "predictorCorrector": predictor_corrector, "dampingZone": damping_zone, "freeBody": free_body, "wedgeDrop": wedge_drop, "shearCavity": shear_cavity, "lidDrivenCavity": lid_driven_cavity, "shockTube": shock_tube, "wedgeEntry": wedge_entry, "sphereEntry": sphere_entry, "coneEntry": cone_entry, "wedgeEntryWithoutContact": lambda: wedge_entry("none"), "symmetryPlane": symmetry_plane, "quarterDomain": quarter_domain, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "poiseuilleStress": lambda: poiseuille("stress"), "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "damBreakConvergence": dam_break_convergence, "restart": restart, "interrupt": interrupt,
+cases = {"freeBody3D": free_body_3d, "predictorCorrector": predictor_corrector, "dampingZone": damping_zone, "freeBody": free_body, "wedgeDrop": wedge_drop, "shearCavity": shear_cavity, "lidDrivenCavity": lid_driven_cavity, "shockTube": shock_tube, "wedgeEntry": wedge_entry, "sphereEntry": sphere_entry, "coneEntry": cone_entry, "hullEntry": hull_entry, "wedgeEntryWithoutContact": lambda: wedge_entry("none"), "symmetryPlane": symmetry_plane, "quarterDomain": quarter_domain, "movingBody": moving_body, "buoyancy": buoyancy, "gasEnergy": gas_energy, "hydrostatic3D": hydrostatic3d, "arkode": arkode, "poiseuille": poiseuille, "poiseuilleStress": lambda: poiseuille("stress"), "hydrostatic": hydrostatic, "hydrostaticDynamicWalls": lambda: hydrostatic("dynamic"), "damBreak": dam_break, "damBreakConvergence": dam_break_convergence, "restart": restart, "interrupt": interrupt,
  "blowUp": blow_up, "staleResults": stale_results, "killDuringWrite": kill_during_write,
  "leavingDomain": leaving_domain,
  "wallJet": wall_jet, "damBreakImpact": dam_break_impact}
