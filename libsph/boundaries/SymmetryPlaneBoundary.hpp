@@ -57,6 +57,10 @@ public:
     SymmetryPlaneBoundary(std::vector<Plane> planes, Real reach) : planes_(std::move(planes)), reach_(reach) {
         if (planes_.size() > 2 || (planes_.size() == 2 && planes_[0].axis == planes_[1].axis))
             fail("at most two symmetry planes, normal to different axes");
+        for (unsigned mask = 0; mask < 4; ++mask)
+            for (int d = 0; d < D; ++d)
+                for (std::size_t q = 0; q < planes_.size(); ++q)
+                    if ((mask >> q & 1u) && planes_[q].axis == d) sign_[mask][d] = -1;
     }
 
     bool on() const { return !planes_.empty(); }
@@ -68,11 +72,12 @@ public:
         return false;
     }
     //- The sign of component d in an image reflected in the planes of mask
-    Real sign(unsigned mask, int d) const {
-        Real s = 1;
-        for (std::size_t q = 0; q < planes_.size(); ++q)
-            if ((mask >> q & 1u) && planes_[q].axis == d) s = -s;
-        return s;
+    Real sign(unsigned mask, int d) const { return sign_[mask][d]; }
+    //- Whether x lies on the side of every plane the case holds
+    bool holds(const Real* x) const {
+        for (const Plane& q : planes_)
+            if (!(x[q.axis] > q.position)) return false;
+        return true;
     }
 
     //- A position that crossed a plane reflected back (v too, where given); whether it was
@@ -172,6 +177,11 @@ private:
 
     std::vector<Plane> planes_;
     Real reach_ = 0;
+    std::array<std::array<Real, D>, 4> sign_ = [] {  // by mask (the planes reflected in) and component
+        std::array<std::array<Real, D>, 4> s;
+        for (auto& m : s) m.fill(1);
+        return s;
+    }();
     std::vector<Mirror> mirrors_;
 };
 

@@ -16,11 +16,7 @@ Forces<D>::Forces(const Dictionary& dict, const Case& c, const std::string& star
     const auto all = state.solidNames();
     sets_ = dict.wordList("sets");
     if (sets_.empty()) sets_ = all;
-    for (const auto& s : sets_)
-        if (std::find(all.begin(), all.end(), s) == all.end())
-            dict.error("sets", "no wall or body set '" + s + "'" +
-                                   (all.empty() ? std::string(" (the case has none)")
-                                                : "; did you mean '" + closestMatch(s, all) + "'?"));
+    for (const auto& s : sets_) checkSolidSet(dict, "sets", s, all);
     schedule_ = SampleSchedule(dict.has("writeInterval") ? dict.scalar("writeInterval") : 0);
     out_ = openFunctionObjectFile(c, name, startTimeName);
     const char* axes = "xyz";

@@ -4,6 +4,7 @@
 
 #include "core/Error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -16,6 +17,14 @@ bool SampleSchedule::due(Real t) {
     if (t < next_ - 1e-9 * interval_) return false;
     while (next_ <= t + 1e-9 * interval_) next_ += interval_;
     return true;
+}
+
+void checkSolidSet(const Dictionary& entry, const std::string& key, const std::string& set,
+                   const std::vector<std::string>& solids) {
+    if (std::find(solids.begin(), solids.end(), set) != solids.end()) return;
+    entry.error(key, "no wall or body set '" + set + "'" +
+                         (solids.empty() ? std::string(" (the case has none)")
+                                         : "; did you mean '" + closestMatch(set, solids) + "'?"));
 }
 
 TableFile openFunctionObjectFile(const Case& c, const std::string& name, const std::string& startTimeName) {

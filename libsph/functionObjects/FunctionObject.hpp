@@ -89,6 +89,10 @@ private:
     Real interval_, next_ = -1;
 };
 
+//- Refuse (at the entry's key) a name that is not one of the case's wall and body sets
+void checkSolidSet(const Dictionary& entry, const std::string& key, const std::string& set,
+                   const std::vector<std::string>& solids);
+
 //- postProcessing/<name>/<startTime>/<name>.dat, opened for writing (the folders created)
 TableFile openFunctionObjectFile(const Case& c, const std::string& name, const std::string& startTimeName);
 

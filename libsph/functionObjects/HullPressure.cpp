@@ -29,6 +29,7 @@
 #include "functionObjects/FunctionObject.hpp"
 #include "geometry/TriangulatedSurface.hpp"
 #include "io/SurfaceFile.hpp"
+#include "io/VtkErrors.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -56,19 +57,11 @@ public:
         const std::string name = dict.word("name");
         name_ = name;
         body_ = dict.word("body");
-        const auto all = state.solidNames();
-        if (std::find(all.begin(), all.end(), body_) == all.end())
-            dict.error("body", "no wall or body set '" + body_ + "'" +
-                                   (all.empty() ? std::string(" (the case has none)")
-                                                : "; did you mean '" + closestMatch(body_, all) + "'?"));
+        checkSolidSet(dict, "body", body_, state.solidNames());
         const Dictionary surface = dict.subDict("surface");
-        const std::filesystem::path file = c.root() / surface.word("file");
-        TriangleMesh mesh;
-        try {
-            mesh = readSurfaceFile(file);
-        } catch (const Error& e) { surface.error("file", e.what()); }
-        transformMesh(mesh, surface.scalar("scale"), surface.vector<3>("rotate"), surface.vector<3>("translate"));
-        const TriangulatedSurface checked(mesh, surface.where("file") + " (" + file.string() + ")");  // closed, out
+        PlacedSurface placed = readPlacedSurface(surface, c.root());
+        const TriangulatedSurface checked(placed.mesh, placed.where);  // closed, facing out
+        TriangleMesh& mesh = placed.mesh;
         const auto frame = state.bodyFrame(body_);
         std::size_t removed = 0;
         for (const auto& t : mesh.triangles) {
@@ -86,6 +79,8 @@ public:
             faces_.push_back({t, centroid, n.normalized(), 0.5 * n.norm()});
         }
         if (faces_.empty()) surface.error("file", "no face of the surface lies on the side the case holds");
+        every_.resize(faces_.size());
+        for (std::size_t f = 0; f < faces_.size(); ++f) every_[f] = f;
         mesh_ = std::move(mesh);
         for (const Dictionary& patch : dict.list("patches")) {
             const Vec<3> lo = patch.vector<3>("min"), hi = patch.vector<3>("max");
@@ -109,7 +104,7 @@ public:
         folder_ = out_.path().parent_path();
         Real area = 0;
         for (const Face& f : faces_) area += f.area;
-        out_ << "# Pressure on the surface of '" << body_ << "' (" << file.string() << "): " << faces_.size()
+        out_ << "# Pressure on the surface of '" << body_ << "' (" << placed.where << "): " << faces_.size()
              << " faces, " << area << " m^2";
         if (removed) out_ << " (" << removed << " faces on the removed side of the symmetry planes left out)";
         out_ << "\n# wetted area [m^2] and the pressure force F = -sum p n A [N] over the faces, then per patch\n# Time"
@@ -142,9 +137,7 @@ public:
                 }
                 out_ << "  " << wetted << "  " << F.x() << "  " << F.y() << "  " << F.z();
             };
-            std::vector<std::size_t> every(faces_.size());
-            for (std::size_t f = 0; f < faces_.size(); ++f) every[f] = f;
-            sum(every);
+            sum(every_);
             for (const Patch& p : patches_) sum(p.faces);
             out_ << "\n";
             out_.flush();
@@ -208,9 +201,11 @@ private:
         std::filesystem::create_directories(folder_ / "surface");
         const std::string file = "surface/" + name_ + "_" + std::to_string(written_.size()) + ".vtp";
         auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+        VtkErrors errors(writer);
         writer->SetFileName((folder_ / file).c_str());
         writer->SetInputData(poly);
-        if (writer->Write() != 1) fail("cannot write " + (folder_ / file).string());
+        if (writer->Write() != 1 || !errors.message.empty())
+            fail("cannot write " + (folder_ / file).string() + (errors.message.empty() ? "" : ": " + errors.message));
         written_.push_back({t, file});
         // the series, replaced whole
         const std::filesystem::path pvd = folder_ / (name_ + ".pvd"), temporary = pvd.string() + ".writing";
@@ -230,6 +225,7 @@ private:
     TriangleMesh mesh_;
     std::vector<Face> faces_;
     std::vector<Patch> patches_;
+    std::vector<std::size_t> every_;  // 0, 1, ... faces - 1: the whole surface as a patch
     Real wetThreshold_ = 0.15, rho0_ = 1000, speed_ = 0;
     SampleSchedule schedule_, surfaceSchedule_;
     TableFile out_;

@@ -13,11 +13,7 @@ SurfacePressure<D>::SurfacePressure(const Dictionary& dict, const Case& c, const
                                     const SimulationState<D>& state) {
     const std::string name = dict.word("name");
     body_ = dict.word("body");
-    const auto all = state.solidNames();
-    if (std::find(all.begin(), all.end(), body_) == all.end())
-        dict.error("body", "no wall or body set '" + body_ + "'" +
-                               (all.empty() ? std::string(" (the case has none)")
-                                            : "; did you mean '" + closestMatch(body_, all) + "'?"));
+    checkSolidSet(dict, "body", body_, state.solidNames());
     sensors_ = dict.vectorList<D>("points");
     for (const Dictionary& line : dict.list("lines")) {
         const Vec<D> from = line.vector<D>("from"), to = line.vector<D>("to");

@@ -43,18 +43,6 @@ std::unique_ptr<Shape<2>> makePolygonal(const Dictionary& entry, const std::stri
 
 }  // namespace
 
-std::unique_ptr<Shape<3>> makeSurface(const Dictionary& entry, const std::filesystem::path& caseRoot) {
-    const std::filesystem::path file = caseRoot / entry.word("file");
-    TriangleMesh mesh;
-    try {
-        mesh = readSurfaceFile(file);
-    } catch (const Error& e) { entry.error("file", e.what()); }
-    const Real scale = entry.scalar("scale");
-    if (!(scale != 0)) entry.error("scale", "expected a non-zero factor");
-    transformMesh(mesh, scale, entry.vector<3>("rotate"), entry.vector<3>("translate"));
-    return std::make_unique<TriangulatedSurface>(std::move(mesh), entry.where("file") + " (" + file.string() + ")");
-}
-
 template <int D>
 std::unique_ptr<Shape<D>> makeShape(const Dictionary& entry, const std::filesystem::path& caseRoot) {
     const std::string type = entry.word("type");
@@ -78,7 +66,10 @@ std::unique_ptr<Shape<D>> makeShape(const Dictionary& entry, const std::filesyst
             entry.error("type", "'cone' is a 3D shape; this case is " + std::to_string(D) + "D");
     } else if (type == "stl") {
         if constexpr (D == 3)
-            shape = makeSurface(entry, caseRoot);
+            shape = [&] {
+                PlacedSurface placed = readPlacedSurface(entry, caseRoot);
+                return std::make_unique<TriangulatedSurface>(std::move(placed.mesh), placed.where);
+            }();
         else
             entry.error("type", "'stl' is a 3D shape; this case is " + std::to_string(D) + "D");
     } else {

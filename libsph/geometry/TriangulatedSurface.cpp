@@ -1,6 +1,7 @@
 #include "geometry/TriangulatedSurface.hpp"
 
 #include "core/Error.hpp"
+#include "dictionary/Dictionary.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkPoints.h>
@@ -67,6 +68,19 @@ void transformMesh(TriangleMesh& mesh, Real scale, const Vec<3>& rotateDegrees, 
     for (Vec<3>& p : mesh.points) p = R * (scale * p) + translate;
     if (scale < 0)  // a mirror image: keep the triangles facing out
         for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
+}
+
+PlacedSurface readPlacedSurface(const Dictionary& entry, const std::filesystem::path& caseRoot) {
+    const std::filesystem::path file = caseRoot / entry.word("file");
+    PlacedSurface placed;
+    try {
+        placed.mesh = readSurfaceFile(file);
+    } catch (const Error& e) { entry.error("file", e.what()); }
+    const Real scale = entry.scalar("scale");
+    if (!(scale != 0)) entry.error("scale", "expected a non-zero factor");
+    transformMesh(placed.mesh, scale, entry.vector<3>("rotate"), entry.vector<3>("translate"));
+    placed.where = entry.where("file") + " (" + file.string() + ")";
+    return placed;
 }
 
 TriangulatedSurface::TriangulatedSurface(TriangleMesh mesh, const std::string& where)

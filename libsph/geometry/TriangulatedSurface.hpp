@@ -49,4 +49,12 @@ private:
 //- The transformation of an stl shape entry applied to the mesh: p -> R_z R_y R_x (scale p) + translate
 void transformMesh(TriangleMesh& mesh, Real scale, const Vec<3>& rotateDegrees, const Vec<3>& translate);
 
+//- The mesh an entry {file, scale, rotate, translate} places (file relative to caseRoot), and
+//  where it comes from for messages; a file that cannot be read or a zero scale is refused at its key
+struct PlacedSurface {
+    TriangleMesh mesh;
+    std::string where;
+};
+PlacedSurface readPlacedSurface(const Dictionary& entry, const std::filesystem::path& caseRoot);
+
 }  // namespace sph

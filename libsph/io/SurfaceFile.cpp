@@ -1,12 +1,11 @@
 #include "io/SurfaceFile.hpp"
 
 #include "core/Error.hpp"
+#include "io/VtkErrors.hpp"
 
 #include <vtkAbstractPolyDataReader.h>
-#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCleanPolyData.h>
-#include <vtkCommand.h>
 #include <vtkPLYReader.h>
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
@@ -17,25 +16,6 @@
 #include <cctype>
 
 namespace sph {
-
-namespace {
-
-//- The first error a VTK object reports
-struct FirstError {
-    std::string message;
-    vtkSmartPointer<vtkCallbackCommand> callback = vtkSmartPointer<vtkCallbackCommand>::New();
-    explicit FirstError(vtkObject* object) {
-        callback->SetClientData(this);
-        callback->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
-            auto* self = static_cast<FirstError*>(client);
-            if (self->message.empty() && data) self->message = static_cast<const char*>(data);
-        });
-        object->AddObserver(vtkCommand::ErrorEvent, callback);
-        object->AddObserver(vtkCommand::WarningEvent, callback);
-    }
-};
-
-}  // namespace
 
 TriangleMesh readSurfaceFile(const std::filesystem::path& file) {
     if (!std::filesystem::is_regular_file(file)) fail("cannot read " + file.string() + ": no such file");
@@ -49,7 +29,7 @@ TriangleMesh readSurfaceFile(const std::filesystem::path& file) {
         reader = vtkSmartPointer<vtkPLYReader>::New();
     else
         fail("cannot read " + file.string() + ": expected a surface mesh in an .stl or .ply file");
-    FirstError errors(reader);
+    VtkErrors errors(reader, true);
     reader->SetFileName(file.c_str());
     reader->Update();
     if (!errors.message.empty() || reader->GetOutput()->GetNumberOfPolys() == 0)

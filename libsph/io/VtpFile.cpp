@@ -1,5 +1,7 @@
 #include "io/VtpFile.hpp"
 
+#include "io/VtkErrors.hpp"
+
 #include "core/RunId.hpp"
 
 #include "core/Error.hpp"
@@ -37,20 +39,6 @@ struct QuietVtk {
     QuietVtk() { vtkObject::GlobalWarningDisplayOff(); }
 };
 const QuietVtk quietVtk;
-
-// Collects VTK's error messages so that they become an Error instead of console output
-struct ErrorCatcher {
-    std::string message;
-    vtkSmartPointer<vtkCallbackCommand> callback = make<vtkCallbackCommand>();
-    explicit ErrorCatcher(vtkObject* object) {
-        callback->SetClientData(this);
-        callback->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
-            auto* self = static_cast<ErrorCatcher*>(client);
-            if (self->message.empty() && data) self->message = static_cast<const char*>(data);
-        });
-        object->AddObserver(vtkCommand::ErrorEvent, callback);
-    }
-};
 
 vtkSmartPointer<vtkDoubleArray> doubleArray(const std::string& name, int components, vtkIdType tuples) {
     auto a = make<vtkDoubleArray>();
@@ -129,7 +117,7 @@ void writeVtp(const ParticleSet& set, double time, const fs::path& file) {
 
     const fs::path temporary = file.string() + ".writing";
     auto writer = make<vtkXMLPolyDataWriter>();
-    ErrorCatcher errors(writer);
+    VtkErrors errors(writer);
     writer->SetFileName(temporary.c_str());
     writer->SetInputData(poly);
     writer->SetDataModeToAppended();
@@ -152,7 +140,7 @@ void writeVtp(const ParticleSet& set, double time, const fs::path& file) {
 ParticleSet readVtp(const fs::path& file, double* time) {
     if (!fs::exists(file)) fail("cannot read " + file.string() + ": no such file");
     auto reader = make<vtkXMLPolyDataReader>();
-    ErrorCatcher errors(reader);
+    VtkErrors errors(reader);
     reader->SetFileName(file.c_str());
     reader->Update();
     if (!errors.message.empty() || reader->GetErrorCode() != 0)

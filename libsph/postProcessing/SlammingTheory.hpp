@@ -74,6 +74,8 @@ inline Real coneForce(Real k, Real rho, Real beta, Real V, Real dVdt, Real zeta)
     const Real c = k * zeta / std::tan(beta);
     return diskForce(rho, c, k * V / std::tan(beta), V, dVdt);
 }
+//- A sphere's Cs / sqrt(zeta / R) at constant speed: 4 k^(3/2) / pi (k = 3: 6.616; k = 2: 3.601)
+inline Real sphereCsOverRootDepth(Real k) { return 4 * k * std::sqrt(k) / M_PI; }
 inline Real wagnerConeCoefficient() { return 256 / std::pow(M_PI, 3); }
 inline Real vonKarmanConeCoefficient() { return 4; }
 inline Real wagnerConeCpMax(Real beta) { return 16 / (M_PI * M_PI * std::pow(std::tan(beta), 2)); }

@@ -32,10 +32,10 @@ public:
     }
     std::string coefficientLabel(bool) const override { return "Cs/sqrt(zeta/R)"; }
     std::vector<Comparison> compare(const Figures& f) const override {
-        return {
-            {"Cs/sqrt(zeta/R) (window mean)", f.coefficientMean, "Wagner (flat disc)", 3 * std::sqrt(3.0) * 4 / M_PI},
-            {"Cs/sqrt(zeta/R) (window mean)", f.coefficientMean, "von Karman 1929 (flat disc)",
-             2 * std::sqrt(2.0) * 4 / M_PI}};
+        return {{"Cs/sqrt(zeta/R) (window mean)", f.coefficientMean, "Wagner (flat disc)",
+                 slamming::sphereCsOverRootDepth(3)},
+                {"Cs/sqrt(zeta/R) (window mean)", f.coefficientMean, "von Karman 1929 (flat disc)",
+                 slamming::sphereCsOverRootDepth(2)}};
     }
 
 private:

@@ -61,11 +61,7 @@ public:
         return sys_.components(field, where);
     }
     bool inDomain(const Vec<D>& x) const override { return sys_.inDomain(x); }
-    bool onKeptSide(const Vec<D>& x) const override {
-        for (const auto& plane : symmetry_.planes())
-            if (!(x[plane.axis] > plane.position)) return false;
-        return true;
-    }
+    bool onKeptSide(const Vec<D>& x) const override { return symmetry_.holds(x.data()); }
     std::vector<std::string> solidNames() const override { return sys_.solidNames(); }
     SolidLoads<D> solidLoads(const std::string& set) const override;
     typename SimulationState<D>::SurfaceSample sampleSurface(const std::string& set, const Vec<D>& x) const override;

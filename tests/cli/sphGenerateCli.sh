@@ -89,13 +89,16 @@ sed -i 's|translate: \[0, 0, 0.22\]|translate: [0.2, 0.2, 0.1]|' system/sphGener
 failing "a body in the tank's wall" "body 'sphere' reaches into the tank wall"
 # hullPressure on that body: a surface file that is missing, a patch that holds no face
 cp system/controlDict controlDict.good
-printf '  - {type: hullPressure, body: sphere, surface: {file: constant/geometry/none.stl}}\n' >> system/controlDict
-sphSolve -dryRun > out 2> err; rc=$?
-check "hullPressure: a missing surface file: non-zero exit and the key" "[ $rc -ne 0 ] && grep -qF \"'functions[1].surface.file': cannot read\" err"
-cp controlDict.good system/controlDict
-printf '  - {type: hullPressure, body: sphere, surface: {file: constant/geometry/box.stl, scale: 0.1, translate: [0, 0, 0.22]}, patches: [{name: keel, min: [1, 1, 1], max: [2, 2, 2]}]}\n' >> system/controlDict
-sphSolve -dryRun > out 2> err; rc=$?
-check "hullPressure: a patch that holds no face: non-zero exit and the patch" "[ $rc -ne 0 ] && grep -qF \"patch 'keel' holds no face\" err"
+hullFails() {  # hullFails NAME ENTRY EXPECTED-TEXT: sphSolve -dryRun with this entry must fail saying it
+    cp controlDict.good system/controlDict
+    printf '  - %s\n' "$2" >> system/controlDict
+    sphSolve -dryRun > out 2> err; rc=$?
+    check "hullPressure: $1: non-zero exit and the message" "[ $rc -ne 0 ] && grep -qF -- \"$3\" err"
+}
+hullFails "a missing surface file" "{type: hullPressure, body: sphere, surface: {file: constant/geometry/none.stl}}" \
+    "'functions[1].surface.file': cannot read"
+hullFails "a patch that holds no face" "{type: hullPressure, body: sphere, surface: {file: constant/geometry/box.stl, \
+scale: 0.1, translate: [0, 0, 0.22]}, patches: [{name: keel, min: [1, 1, 1], max: [2, 2, 2]}]}" "patch 'keel' holds no face"
 check "hullPressure: nothing written by the failed runs" "[ \"\$(sum)\" = \"$before\" ] && [ ! -e postProcessing ]"
 cp controlDict.good system/controlDict
 cd "$work/case" || exit 1
