@@ -39,6 +39,20 @@ if(SPH_PRECISION STREQUAL single)
   add_compile_options(-fsingle-precision-constant)
 endif()
 
+# The particle loops are written for the compiler to vectorise (omp simd): built for this
+# machine's CPU by default (-march=native: AVX2, AVX-512 where the CPU has them); OFF builds
+# binaries that run on any x86-64. -fno-math-errno lets sqrt vectorise (errno is never read).
+option(SPH_NATIVE "Compile for the building machine's CPU (-march=native)" ON)
+add_compile_options(-fno-math-errno)
+if(SPH_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native SPH_COMPILER_HAS_MARCH_NATIVE)
+  if(NOT SPH_COMPILER_HAS_MARCH_NATIVE)
+    message(FATAL_ERROR "SPH_NATIVE: the compiler does not take -march=native; configure with -DSPH_NATIVE=OFF")
+  endif()
+  add_compile_options(-march=native)
+endif()
+
 # AddressSanitizer and UndefinedBehaviorSanitizer on libsph, the applications and the unit
 # tests (a debugging build, 2-3x slower); any finding stops the program with exit 1
 option(SPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

@@ -35,6 +35,10 @@ struct CubicSpline {
         return -0.75 * a * a + 3 * b * b;
     }
     template <int D>
+    static Real dfOverQ(Real q) {
+        return df<D>(q) / q;
+    }
+    template <int D>
     static Real W(Real r, Real h) {
         return sigma<D>(h) * f<D>(r / h);
     }

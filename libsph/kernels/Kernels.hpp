@@ -24,12 +24,18 @@ decltype(auto) withKernel(const std::string& name, F&& f) {
 //- A kernel at a fixed smoothing length, its constants computed once (for the particle loops)
 template <class K, int D>
 struct KernelAt {
-    Real h, invH, sigma, support, support2;
+    Real h, invH, sigma, support, support2, gradientScale;
     explicit KernelAt(Real h_)
-        : h(h_), invH(1 / h_), sigma(K::template sigma<D>(h_)), support(K::support * h_), support2(support * support) {}
+        : h(h_),
+          invH(1 / h_),
+          sigma(K::template sigma<D>(h_)),
+          support(K::support * h_),
+          support2(support * support),
+          gradientScale(sigma * invH * invH) {}
     Real W(Real r) const { return sigma * K::template f<D>(r * invH); }
-    //- (dW/dr) / r: the factor that turns r_ij into grad_i W_ij
-    Real gradientFactor(Real r) const { return sigma * invH * K::template df<D>(r * invH) / r; }
+    //- (dW/dr) / r: the factor that turns r_ij into grad_i W_ij, sigma/h^2 f'(q)/q (a kernel
+    //  whose f'(q)/q has a closed form spares the pair loops a division)
+    Real gradientFactor(Real r) const { return gradientScale * K::template dfOverQ<D>(r * invH); }
 };
 
 //- Support radius of the named kernel in units of h

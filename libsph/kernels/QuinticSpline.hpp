@@ -31,6 +31,10 @@ struct QuinticSpline {
         return -5 * (pow4(3 - q) - 6 * pow4(2 - q) + 15 * pow4(1 - q));
     }
     template <int D>
+    static Real dfOverQ(Real q) {
+        return df<D>(q) / q;
+    }
+    template <int D>
     static Real W(Real r, Real h) {
         return sigma<D>(h) * f<D>(r / h);
     }

@@ -35,6 +35,14 @@ struct WendlandC2 {
         if constexpr (D == 1) return -3 * q * s * s;
         return -5 * q * s * s * s;
     }
+    //- f'(q) / q without the division (finite at q = 0)
+    template <int D>
+    static Real dfOverQ(Real q) {
+        if (q >= 2) return 0;
+        const Real s = 1 - 0.5 * q;
+        if constexpr (D == 1) return -3 * s * s;
+        return -5 * s * s * s;
+    }
     template <int D>
     static Real W(Real r, Real h) {
         return sigma<D>(h) * f<D>(r / h);

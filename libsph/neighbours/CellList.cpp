@@ -36,6 +36,7 @@ CellGrid<D> CellGrid<D>::cover(const BoundBox<D>& domain, Real cellSize, long re
                 fail("a periodic length of " + std::to_string(g.length[d]) + " m is shorter than " +
                      std::to_string((2 * reach + 1) * cellSize) + " m, the neighbour search across the period");
             g.size[d] = g.length[d] / static_cast<Real>(g.n[d]);
+            g.inverseLength[d] = 1 / g.length[d];
         } else {
             g.n[d] = std::max<long>(1, static_cast<long>(std::ceil(g.length[d] / cellSize)));
             g.size[d] = cellSize;

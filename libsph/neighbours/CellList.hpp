@@ -22,6 +22,7 @@ struct CellGrid {
     Vec<D> origin;
     Vec<D> size = Vec<D>::Ones();  // cell size along each axis
     Vec<D> length = Vec<D>::Zero();  // domain length (the period along periodic axes)
+    Vec<D> inverseLength = Vec<D>::Zero();  // 1 / the period along periodic axes, 0 along the others
     std::array<long, D> n{};
     std::array<bool, D> periodic{};
     bool anyPeriodic = false;
@@ -38,6 +39,9 @@ struct CellGrid {
         for (int d = 0; d < D; ++d)
             if (periodic[d]) r[d] -= length[d] * std::round(r[d] / length[d]);
     }
+    //- Component d of a separation brought to its nearest periodic image, without a branch
+    //  (the pair loops' form, which vectorises; a non-periodic axis has inverseLength 0)
+    Real nearestImage(int d, Real r) const { return r - length[d] * std::rint(r * inverseLength[d]); }
     //- A position brought back into the domain along the periodic axes
     void wrap(Real* x) const {
         for (int d = 0; d < D; ++d)

@@ -8,6 +8,8 @@
 
 #include "core/Types.hpp"
 
+#include <algorithm>
+
 namespace sph {
 
 struct ArtificialViscosity {
@@ -20,10 +22,15 @@ struct ArtificialViscosity {
     //- With the pair's mean speed of sound cIJ (a gas, whose speed of sound varies)
     template <int D>
     Real pi(const Vec<D>& vIJ, const Vec<D>& rIJ, Real r2, Real rhoI, Real rhoJ, Real cIJ) const {
-        const Real vr = vIJ.dot(rIJ);
-        if (vr >= 0) return 0;
-        const Real mu = h * vr / (r2 + 0.01 * h * h);
-        return (-alpha * cIJ * mu + beta * mu * mu) * 2 / (rhoI + rhoJ);
+        return pi(vIJ.dot(rIJ), r2, rhoI, rhoJ, cIJ);
+    }
+    //- From v_ij . r_ij (the pair loops' scalar form)
+    Real pi(Real vIJDotRIJ, Real r2, Real rhoI, Real rhoJ, Real cIJ) const {
+        // without a branch on the sign (half the pairs approach: the branch was mispredicted
+        // half the time) and with one division: mu / rho_ij and mu from 1 / ((r^2 + eps) rho_ij)
+        const Real vr = std::min<Real>(vIJDotRIJ, 0), rhoSum = rhoI + rhoJ;
+        const Real muOverRhoSum = h * vr / ((r2 + 0.01 * h * h) * rhoSum);
+        return 2 * muOverRhoSum * (-alpha * cIJ + beta * muOverRhoSum * rhoSum);
     }
 };
 

@@ -13,6 +13,8 @@ struct ContinuityDensity {
     static Real rate(Real rhoI, Real volumeJ, const Vec<D>& vIJ, const Vec<D>& gradW) {
         return rhoI * volumeJ * vIJ.dot(gradW);
     }
+    //- The same from v_ij . grad_i W_ij (the pair loops' scalar form)
+    static Real rate(Real rhoI, Real volumeJ, Real vIJDotGradW) { return rhoI * volumeJ * vIJDotGradW; }
 };
 
 }  // namespace sph

@@ -18,6 +18,12 @@ struct PressureGradient {
         if constexpr (form == PressureGradientForm::symmetric) return (pI + pJ) / (rhoI * rhoJ);
         return pI / (rhoI * rhoI) + pJ / (rhoJ * rhoJ);
     }
+    //- The same from the inverse densities 1/rho, which the pair loops compute once per
+    //  particle (no division per pair)
+    static Real factorOfInverse(Real pI, Real inverseRhoI, Real pJ, Real inverseRhoJ) {
+        if constexpr (form == PressureGradientForm::symmetric) return (pI + pJ) * inverseRhoI * inverseRhoJ;
+        return pI * inverseRhoI * inverseRhoI + pJ * inverseRhoJ * inverseRhoJ;
+    }
 };
 
 }  // namespace sph

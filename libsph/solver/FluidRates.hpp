@@ -13,6 +13,7 @@
 #include "boundaries/AdamiWall.hpp"
 #include "boundaries/WallImpact.hpp"
 #include "kernels/Kernels.hpp"
+#include "neighbours/CompactWithin.hpp"
 #include "physics/ArtificialViscosity.hpp"
 #include "physics/ContinuityDensity.hpp"
 #include "physics/DensityDiffusion.hpp"
@@ -76,6 +77,11 @@ struct NeighbourList {
     std::vector<std::int32_t> fluidCount, solidCount, fluidIndex, solidIndex;  // solidIndex: j * 8 + solid
     std::vector<Real> fluidGradW, solidGradW;
     bool overflow = false;
+    //- Per fluid particle, computed at the start of each pass so that the pair loops do not
+    //  divide: the volume m/rho (density pass) and 1/rho (acceleration and energy passes,
+    //  which take the list as it stands: scratch, hence mutable)
+    std::vector<Real> volume;
+    mutable std::vector<Real> inverseDensity;
 
     void resize(std::size_t n, std::size_t perParticle) {
         capacity = perParticle;
@@ -175,48 +181,134 @@ struct ShiftSums {
 };
 
 //- d rho / dt of every fluid particle: continuity (fluid and solid neighbours) + diffusion
-//  (fluid); records the neighbours and kernel gradients in list; with shift, the shift sums
+//  (fluid); records the neighbours and kernel gradients in list; with shift, the shift sums.
+//  Per particle: the neighbours within the support found and compacted first (compactWithin),
+//  then the pair terms over them in a loop the compiler vectorises (omp simd)
+template <int D, class Kernel, DensityDiffusionType DT, bool Periodic>
+void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& diffusion, Real* densityRate,
+                          NeighbourList<D>& list, const ShiftSums<D>* shift) {
+    const FluidArrays<D>& f = in.fluid;
+    const CellGrid<D>& grid = *in.grid;
+    const KernelAt<Kernel, D> kernel(in.h);
+    const std::size_t C = list.capacity;
+    if (shift) shift->sums->resize(f.n);
+    list.volume.resize(f.n);
+    Real* volume = list.volume.data();
+    const Real *x = f.x, *v = f.v, *rho = f.rho;
+    Real up[D];
+    for (int d = 0; d < D; ++d) up[d] = in.up[d];
+    bool overflow = false;
+#pragma omp parallel
+    {
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < f.n; ++i) volume[i] = f.m[i] / f.rho[i];
+#pragma omp for schedule(static) reduction(|| : overflow)
+        for (std::size_t i = 0; i < f.n; ++i) {
+            const Real* xi = x + i * D;
+            const Real* vi = v + i * D;
+            const Real rhoI = rho[i];
+            const auto hydrostatic = diffusion.local(rhoI);
+            const long cell = (*in.fluidCells)[i];
+            NeighbourRanges ranges;
+            gatherNeighbourRanges<D>(grid, *in.fluidStart, cell, ranges);
+            std::int32_t* fluidRow = list.fluidIndex.data() + i * C;
+            const std::size_t nf = compactWithin<D, Periodic>(grid, ranges, xi, x, kernel.support2,
+                                                              static_cast<Label>(i), 1, 0, fluidRow, 0, C);
+            const std::size_t nfKept = std::min(nf, C);
+            Real* fluidGradW = list.fluidGradW.data() + i * C * D;
+            Real drho = 0;
+#pragma omp simd reduction(+ : drho)
+            for (std::size_t k = 0; k < nfKept; ++k) {
+                const std::size_t j = static_cast<std::size_t>(fluidRow[k]);
+                Real r[D], r2 = 0;
+                for (int d = 0; d < D; ++d) {
+                    r[d] = xi[d] - x[j * D + d];
+                    if constexpr (Periodic) r[d] = grid.nearestImage(d, r[d]);
+                    r2 += r[d] * r[d];
+                }
+                const Real F = kernel.gradientFactor(std::sqrt(r2));
+                Real vDotGradW = 0, zIJ = 0;
+                for (int d = 0; d < D; ++d) {
+                    const Real gradW = F * r[d];
+                    fluidGradW[k * D + d] = gradW;
+                    vDotGradW += (vi[d] - v[j * D + d]) * gradW;
+                    // the height difference only where the diffusion uses it (Fourtakas)
+                    if constexpr (DT == DensityDiffusionType::fourtakas) zIJ += up[d] * r[d];
+                }
+                drho += ContinuityDensity::rate(rhoI, volume[j], vDotGradW) +
+                        diffusion.rate(rhoI, rho[j], volume[j], F, zIJ, hydrostatic);
+            }
+            if constexpr (DT == DensityDiffusionType::antuono)
+                for (std::size_t k = 0; k < nfKept; ++k) {
+                    const std::size_t j = static_cast<std::size_t>(fluidRow[k]);
+                    const Eigen::Map<const Vec<D>> gradW(fluidGradW + k * D);
+                    drho += diffusion.template gradientCorrection<D>(in.densityGradient + i * D,
+                                                                     in.densityGradient + j * D, gradW, volume[j]);
+                }
+            // the solids: each set's neighbours compacted after the previous set's
+            std::int32_t* solidRow = list.solidIndex.data() + i * C;
+            Real* solidGradW = list.solidGradW.data() + i * C * D;
+            std::size_t ns = 0;
+            for (std::size_t s = 0; s < in.solids.size(); ++s) {
+                const SolidNeighbours<D>& w = in.solids[s];
+                gatherNeighbourRanges<D>(grid, *w.start, cell, ranges);
+                const std::size_t from = ns;
+                ns = compactWithin<D, Periodic>(grid, ranges, xi, w.x, kernel.support2, -1, 8,
+                                                static_cast<std::int32_t>(s), solidRow, from, C);
+                const std::size_t to = std::min(ns, C);
+                const Real *wx = w.x, *wv = w.v, *wm = w.m, *wrho = w.rho;
+#pragma omp simd reduction(+ : drho)
+                for (std::size_t k = from; k < to; ++k) {
+                    const std::size_t j = static_cast<std::size_t>(solidRow[k] / 8);
+                    Real r[D], r2 = 0;
+                    for (int d = 0; d < D; ++d) {
+                        r[d] = xi[d] - wx[j * D + d];
+                        if constexpr (Periodic) r[d] = grid.nearestImage(d, r[d]);
+                        r2 += r[d] * r[d];
+                    }
+                    const Real F = kernel.gradientFactor(std::sqrt(r2));
+                    Real vDotGradW = 0;
+                    for (int d = 0; d < D; ++d) {
+                        const Real gradW = F * r[d];
+                        solidGradW[k * D + d] = gradW;
+                        vDotGradW += (vi[d] - wv[j * D + d]) * gradW;
+                    }
+                    drho += ContinuityDensity::rate(rhoI, wm[j] / wrho[j], vDotGradW);
+                }
+            }
+            densityRate[i] = drho;
+            if (shift) {  // the shift sums over the same pairs (ShiftSums)
+                ParticleShifting::Sums<D> sums;
+                for (std::size_t k = 0; k < nfKept; ++k) {
+                    const std::size_t j = static_cast<std::size_t>(fluidRow[k]);
+                    Vec<D> rIJ = Eigen::Map<const Vec<D>>(xi) - Eigen::Map<const Vec<D>>(x + j * D);
+                    grid.minimumImage(rIJ);
+                    const Eigen::Map<const Vec<D>> gradW(fluidGradW + k * D);
+                    shift->addFluid(sums, f, vi, rhoI, j, volume[j], kernel.W(rIJ.norm()), rIJ, gradW);
+                }
+                for (std::size_t k = 0; k < std::min(ns, C); ++k) {
+                    const SolidNeighbours<D>& w = in.solids[solidRow[k] % 8];
+                    const std::size_t j = static_cast<std::size_t>(solidRow[k] / 8);
+                    Vec<D> rIJ = Eigen::Map<const Vec<D>>(xi) - Eigen::Map<const Vec<D>>(w.x + j * D);
+                    grid.minimumImage(rIJ);
+                    const Eigen::Map<const Vec<D>> gradW(solidGradW + k * D);
+                    shift->addSolid(sums, w, vi, j, kernel.W(rIJ.norm()), rIJ, gradW);
+                }
+                (*shift->sums)[i] = sums;
+            }
+            if (list.finish(i, nf, ns)) overflow = true;
+        }
+    }
+    list.overflow = overflow;
+}
+
 template <int D, class Kernel, DensityDiffusionType DT>
 void computeDensityRate(const RatesInput<D>& in, const DensityDiffusion<DT>& diffusion, Real* densityRate,
                         NeighbourList<D>& list, const ShiftSums<D>* shift = nullptr) {
-    const FluidArrays<D>& f = in.fluid;
-    const KernelAt<Kernel, D> kernel(in.h);
-    if (shift) shift->sums->resize(f.n);
-    bool overflow = false;
-#pragma omp parallel for schedule(static) reduction(|| : overflow)
-    for (std::size_t i = 0; i < f.n; ++i) {
-        const Eigen::Map<const Vec<D>> vi(f.v + i * D);
-        const Real rhoI = f.rho[i];
-        const auto hydrostatic = diffusion.local(rhoI);
-        Real drho = 0;
-        ParticleShifting::Sums<D> sums;
-        std::size_t nf = 0, ns = 0;
-        forEachNeighbour<D, Kernel>(
-            in, i,
-            [&](Label j, const Vec<D>& rIJ, Real r, Real F, const Vec<D>& gradW) {
-                const Vec<D> vIJ = vi - Eigen::Map<const Vec<D>>(f.v + j * D);
-                const Real volumeJ = f.m[j] / f.rho[j];
-                // the height difference only where the diffusion uses it (Fourtakas)
-                const Real zIJ = DT == DensityDiffusionType::fourtakas ? in.up.dot(rIJ) : Real(0);
-                drho += ContinuityDensity::rate<D>(rhoI, volumeJ, vIJ, gradW) +
-                        diffusion.rate(rhoI, f.rho[j], volumeJ, F, zIJ, hydrostatic);
-                if constexpr (DT == DensityDiffusionType::antuono)
-                    drho += diffusion.template gradientCorrection<D>(in.densityGradient + i * D,
-                                                                     in.densityGradient + j * D, gradW, volumeJ);
-                list.addFluid(i, nf++, j, gradW);
-                if (shift) shift->addFluid(sums, f, f.v + i * D, rhoI, j, volumeJ, kernel.W(r), rIJ, gradW);
-            },
-            [&](const SolidNeighbours<D>& w, Label j, const Vec<D>& rIJ, Real r, Real, const Vec<D>& gradW) {
-                const Vec<D> vIJ = vi - Eigen::Map<const Vec<D>>(w.v + j * D);
-                drho += ContinuityDensity::rate<D>(rhoI, w.m[j] / w.rho[j], vIJ, gradW);
-                list.addSolid(i, ns++, &w - in.solids.data(), j, gradW);
-                if (shift) shift->addSolid(sums, w, f.v + i * D, j, kernel.W(r), rIJ, gradW);
-            });
-        densityRate[i] = drho;
-        if (shift) (*shift->sums)[i] = sums;
-        if (list.finish(i, nf, ns)) overflow = true;
-    }
-    list.overflow = overflow;
+    if (in.grid->anyPeriodic)
+        computeDensityRateOf<D, Kernel, DT, true>(in, diffusion, densityRate, list, shift);
+    else
+        computeDensityRateOf<D, Kernel, DT, false>(in, diffusion, densityRate, list, shift);
 }
 
 //- The renormalised density gradient of every fluid particle (fluid neighbours):
@@ -283,14 +375,25 @@ void computeDensitySum(const RatesInput<D>& in, bool normalised, Real* density, 
     list.overflow = overflow;
 }
 
+//- 1/rho of every fluid particle, into the list's scratch
+template <int D>
+Real* inverseDensities(const FluidArrays<D>& f, const NeighbourList<D>& list) {
+    list.inverseDensity.resize(f.n);
+    Real* inverse = list.inverseDensity.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < f.n; ++i) inverse[i] = 1 / f.rho[i];
+    return inverse;
+}
+
 //- The factor of grad_i W_ij between fluid particles i and j in the momentum and energy
 //  equations: the pressure-gradient factor s_ij, plus the artificial viscosity Pi_ij when
-//  it is on (VT artificial); xi, vi are particle i's position and velocity
+//  it is on (VT artificial); xi, vi are particle i's position and velocity, inverseRho 1/rho
+//  of every fluid particle
 template <int D, PressureGradientForm PG, ViscosityType VT>
-inline Real fluidPairFactor(const RatesInput<D>& in, std::size_t i, std::size_t j, const Eigen::Map<const Vec<D>>& xi,
-                            const Eigen::Map<const Vec<D>>& vi) {
+inline Real fluidPairFactor(const RatesInput<D>& in, const Real* inverseRho, std::size_t i, std::size_t j,
+                            const Eigen::Map<const Vec<D>>& xi, const Eigen::Map<const Vec<D>>& vi) {
     const FluidArrays<D>& f = in.fluid;
-    Real s = PressureGradient<PG>::factor(f.p[i], f.rho[i], f.p[j], f.rho[j]);
+    Real s = PressureGradient<PG>::factorOfInverse(f.p[i], inverseRho[i], f.p[j], inverseRho[j]);
     if constexpr (VT == ViscosityType::artificial) {
         if (in.viscosity) {
             Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
@@ -345,6 +448,7 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
                          Real* energyRate = nullptr) {
     const FluidArrays<D>& f = in.fluid;
     const std::size_t C = list.capacity;
+    Real* inverseRho = inverseDensities(f, list);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < f.n; ++i) {
         const Eigen::Map<const Vec<D>> xi(f.x + i * D), vi(f.v + i * D);
@@ -385,23 +489,61 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             in.wallNormalVelocity[i] = vnI;
         }
         const bool contact = qI > 0;  // (q = 0: the plain pair term, exactly)
-        for (std::int32_t k = 0; k < list.fluidCount[i]; ++k) {
-            const std::size_t j = static_cast<std::size_t>(list.fluidIndex[i * C + k]);
-            const Eigen::Map<const Vec<D>> gradW(list.fluidGradW.data() + (i * C + k) * D);
-            const Real rhoJ = f.rho[j];
-            const Real s = fluidPairFactor<D, PG, VT>(in, i, j, xi, vi);
-            if constexpr (Energy) de += 0.5 * f.m[j] * s * (vi - Eigen::Map<const Vec<D>>(f.v + j * D)).dot(gradW);
-            if constexpr (VT == ViscosityType::laminar) {
-                Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
-                in.grid->minimumImage(rIJ);
-                a += in.laminar.template acceleration<D>(f.m[j], rhoI, rhoJ, rIJ, rIJ.squaredNorm(), gradW.eval(),
-                                                         (vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval());
+        if constexpr (VT == ViscosityType::artificial) {
+            // the fluid pairs in a loop the compiler vectorises (omp simd): scalars only
+            const std::size_t nf = static_cast<std::size_t>(list.fluidCount[i]);
+            const std::int32_t* row = list.fluidIndex.data() + i * C;
+            const Real* gradW = list.fluidGradW.data() + i * C * D;
+            const Real *x = f.x, *v = f.v, *rho = f.rho, *p = f.p, *m = f.m, *c = f.c;
+            const Real inverseRhoI = inverseRho[i], cI = Energy ? c[i] : in.artificial.c;
+            const bool viscous = in.viscosity;
+            const CellGrid<D>& grid = *in.grid;
+            Real a0 = 0, a1 = 0, a2 = 0;
+#pragma omp simd reduction(+ : a0, a1, a2, de)
+            for (std::size_t k = 0; k < nf; ++k) {
+                const std::size_t j = static_cast<std::size_t>(row[k]);
+                Real s = PressureGradient<PG>::factorOfInverse(pI, inverseRhoI, p[j], inverseRho[j]);
+                Real vDotGradW = 0;
+                if (viscous) {
+                    Real vr = 0, r2 = 0;
+                    for (int d = 0; d < D; ++d) {
+                        const Real r = grid.nearestImage(d, xi[d] - x[j * D + d]);
+                        vr += (vi[d] - v[j * D + d]) * r;
+                        r2 += r * r;
+                    }
+                    const Real cIJ = Energy ? 0.5 * (cI + c[j]) : cI;
+                    s += in.artificial.pi(vr, r2, rhoI, rho[j], cIJ);
+                }
+                if constexpr (Energy) {
+                    for (int d = 0; d < D; ++d) vDotGradW += (vi[d] - v[j * D + d]) * gradW[k * D + d];
+                    de += 0.5 * m[j] * s * vDotGradW;
+                }
+                const Real ms = m[j] * s;
+                a0 -= ms * gradW[k * D];
+                if constexpr (D > 1) a1 -= ms * gradW[k * D + 1];
+                if constexpr (D > 2) a2 -= ms * gradW[k * D + 2];
             }
-            if constexpr (VT == ViscosityType::stress)
-                a += in.stress.template acceleration<D>(
-                    f.m[j], epsOverRhoI, rhoJ, Eigen::Map<const Mat<D>>(in.shearRate + j * D * D), gradW.eval());
-            a -= (f.m[j] * s) * gradW;
-        }
+            a[0] += a0;
+            if constexpr (D > 1) a[1] += a1;
+            if constexpr (D > 2) a[2] += a2;
+        } else
+            for (std::int32_t k = 0; k < list.fluidCount[i]; ++k) {
+                const std::size_t j = static_cast<std::size_t>(list.fluidIndex[i * C + k]);
+                const Eigen::Map<const Vec<D>> gradW(list.fluidGradW.data() + (i * C + k) * D);
+                const Real rhoJ = f.rho[j];
+                const Real s = fluidPairFactor<D, PG, VT>(in, inverseRho, i, j, xi, vi);
+                if constexpr (Energy) de += 0.5 * f.m[j] * s * (vi - Eigen::Map<const Vec<D>>(f.v + j * D)).dot(gradW);
+                if constexpr (VT == ViscosityType::laminar) {
+                    Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
+                    in.grid->minimumImage(rIJ);
+                    a += in.laminar.template acceleration<D>(f.m[j], rhoI, rhoJ, rIJ, rIJ.squaredNorm(), gradW.eval(),
+                                                             (vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval());
+                }
+                if constexpr (VT == ViscosityType::stress)
+                    a += in.stress.template acceleration<D>(
+                        f.m[j], epsOverRhoI, rhoJ, Eigen::Map<const Mat<D>>(in.shearRate + j * D * D), gradW.eval());
+                a -= (f.m[j] * s) * gradW;
+            }
         for (std::int32_t k = 0; k < list.solidCount[i]; ++k) {
             const std::int32_t code = list.solidIndex[i * C + k];
             const SolidNeighbours<D>& w = in.solids[code % 8];
@@ -446,6 +588,7 @@ template <int D, class Kernel, PressureGradientForm PG, ViscosityType VT>
 void computeEnergyRateOf(const RatesInput<D>& in, const NeighbourList<D>& list, const Real* w, Real* out) {
     const FluidArrays<D>& f = in.fluid;
     const std::size_t C = list.capacity;
+    const Real* inverseRho = inverseDensities(f, list);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < f.n; ++i) {
         const Eigen::Map<const Vec<D>> xi(f.x + i * D), vi(f.v + i * D), wi(w + i * D);
@@ -453,7 +596,7 @@ void computeEnergyRateOf(const RatesInput<D>& in, const NeighbourList<D>& list, 
         for (std::int32_t k = 0; k < list.fluidCount[i]; ++k) {
             const std::size_t j = static_cast<std::size_t>(list.fluidIndex[i * C + k]);
             const Eigen::Map<const Vec<D>> gradW(list.fluidGradW.data() + (i * C + k) * D);
-            const Real s = fluidPairFactor<D, PG, VT>(in, i, j, xi, vi);
+            const Real s = fluidPairFactor<D, PG, VT>(in, inverseRho, i, j, xi, vi);
             r += 0.5 * f.m[j] * s * (wi - Eigen::Map<const Vec<D>>(w + j * D)).dot(gradW);
         }
         out[i] = r;

@@ -1,5 +1,5 @@
 // Kernels: unit integral (the normalisation of each dimension), compact support, and dW/dr
-// equal to the derivative of W.
+// equal to the derivative of W; the pair loops' (dW/dr) / r equal to dW/dr over r.
 
 #include "kernels/Kernels.hpp"
 
@@ -42,6 +42,15 @@ void checkKernel() {
         EXPECT_NEAR(K::template dWdr<2>(r, h), numeric, 1e-6 * std::fabs(K::template W<2>(0, h)) / h)
             << K::name << " q = " << q;
     }
+    // the pair loops' factor (dW/dr) / r, computed from f'(q)/q, in every dimension
+    for (double q : {0.05, 0.5, 0.99, 1.01, 1.5, 1.9, 2.5}) {
+        if (q >= K::support) continue;
+        const double r = q * h, tolerance = 1e-13 * std::fabs(K::template dWdr<2>(0.5 * h, h)) / h;
+        EXPECT_NEAR((KernelAt<K, 1>(h).gradientFactor(r)), K::template dWdr<1>(r, h) / r, tolerance) << K::name;
+        EXPECT_NEAR((KernelAt<K, 2>(h).gradientFactor(r)), K::template dWdr<2>(r, h) / r, tolerance) << K::name;
+        EXPECT_NEAR((KernelAt<K, 3>(h).gradientFactor(r)), K::template dWdr<3>(r, h) / r, tolerance) << K::name;
+    }
+    EXPECT_EQ((KernelAt<K, 2>(h).gradientFactor(1.000001 * K::support * h)), 0.0);
 }
 
 }  // namespace

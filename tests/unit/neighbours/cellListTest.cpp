@@ -1,8 +1,10 @@
 // The linked-cell search finds exactly the pairs within the support that a brute-force
-// search finds, for random particles, in 2D and 3D.
+// search finds, for random particles, in 2D and 3D; so does its filter (compactWithin),
+// which keeps them in the cells' order and writes nothing past its row when it overflows.
 
 #include "core/Error.hpp"
 #include "neighbours/CellList.hpp"
+#include "neighbours/CompactWithin.hpp"
 
 #include <gtest/gtest.h>
 
@@ -68,6 +70,66 @@ TEST(cellList, findsTheSamePairsAsBruteForce3D) { compareWithBruteForce<3>(); }
 TEST(cellList, periodicAxisFindsPairsAcrossThePeriod) {
     compareWithBruteForce<2>(true);
     compareWithBruteForce<3>(true);
+}
+
+namespace {
+
+// Each particle's row from compactWithin (half-radius cells, reach 2, as the solver's)
+// against the candidates a plain loop over the same ranges accepts, in the same order; with
+// room for only 3 neighbours the count is still right and the guard after the row untouched
+template <int D, bool Periodic>
+void compactMatchesPlainFilter() {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<Real> u(0, 1);
+    const std::size_t n = 800;
+    const Real radius = 0.1;
+    std::vector<Real> x(n * D);
+    for (auto& v : x) v = u(rng);
+    std::array<bool, D> axes{};
+    axes[0] = Periodic;
+    const auto grid = CellGrid<D>::cover({Vec<D>::Zero(), Vec<D>::Ones()}, 0.5 * radius, 2, axes);
+    CellList<D> cells;
+    ASSERT_EQ(cells.build(grid, x.data(), n), -1);
+    std::vector<Real> sorted(n * D);
+    for (std::size_t k = 0; k < n; ++k)
+        for (int d = 0; d < D; ++d) sorted[k * D + d] = x[cells.order()[k] * D + d];
+    const std::size_t capacity = 200, guard = 16;
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        NeighbourRanges ranges;
+        gatherNeighbourRanges<D>(grid, cells.start(), cells.cellOfParticle()[i], ranges);
+        std::vector<std::int32_t> expected;
+        for (int k = 0; k < ranges.count; ++k)
+            for (Label j = ranges.begin(k); j < ranges.end(k); ++j) {
+                Vec<D> r;
+                for (int d = 0; d < D; ++d) r[d] = sorted[i * D + d] - sorted[j * D + d];
+                grid.minimumImage(r);
+                if (r.squaredNorm() < radius * radius && j != static_cast<Label>(i))
+                    expected.push_back(static_cast<std::int32_t>(j) * 8 + 3);
+            }
+        std::vector<std::int32_t> row(capacity + guard, -7);
+        const std::size_t count =
+            compactWithin<D, Periodic>(grid, ranges, &sorted[i * D], sorted.data(), radius * radius,
+                                       static_cast<Label>(i), 8, 3, row.data(), 2, capacity);
+        ASSERT_EQ(count, 2 + expected.size()) << "particle " << i;
+        EXPECT_EQ(std::vector<std::int32_t>(row.begin() + 2, row.begin() + 2 + expected.size()), expected);
+        std::vector<std::int32_t> small(3 + guard, -7);
+        EXPECT_EQ((compactWithin<D, Periodic>(grid, ranges, &sorted[i * D], sorted.data(), radius * radius,
+                                              static_cast<Label>(i), 8, 3, small.data(), 0, 3)),
+                  expected.size());
+        for (std::size_t t = 3; t < small.size(); ++t) ASSERT_EQ(small[t], -7) << "written past the row";
+        total += expected.size();
+    }
+    EXPECT_GT(total, 2 * n);  // (enough pairs to mean something)
+}
+
+}  // namespace
+
+TEST(cellList, compactWithinKeepsTheCandidatesInsideInOrder) {
+    compactMatchesPlainFilter<2, false>();
+    compactMatchesPlainFilter<3, false>();
+    compactMatchesPlainFilter<2, true>();
+    compactMatchesPlainFilter<3, true>();
 }
 
 TEST(cellList, reportsAParticleOutsideTheGrid) {
