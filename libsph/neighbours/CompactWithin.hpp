@@ -48,10 +48,22 @@ template <int D, bool Periodic>
             const __m256i j = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(j0)), lanes);
             const __m256i first = _mm256_mullo_epi32(j, _mm256_set1_epi32(D));
             __m512d r2 = _mm512_setzero_pd();
+            __m512d xj[D];
+            if constexpr (D == 2) {  // the 16 coordinates are contiguous: two loads, then x and y apart
+                const int values = 2 * n;
+                const __m512d a = _mm512_maskz_loadu_pd(static_cast<__mmask8>((1u << std::min(values, 8)) - 1),
+                                                        x + j0 * D),
+                              b = _mm512_maskz_loadu_pd(static_cast<__mmask8>((1u << std::max(values - 8, 0)) - 1),
+                                                        x + j0 * D + 8);
+                xj[0] = _mm512_permutex2var_pd(a, _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14), b);
+                xj[1] = _mm512_permutex2var_pd(a, _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15), b);
+            } else {
+                for (int d = 0; d < D; ++d)
+                    xj[d] =
+                        _mm512_mask_i32gather_pd(centre[d], valid, _mm256_add_epi32(first, _mm256_set1_epi32(d)), x, 8);
+            }
             for (int d = 0; d < D; ++d) {
-                const __m512d xj =
-                    _mm512_mask_i32gather_pd(centre[d], valid, _mm256_add_epi32(first, _mm256_set1_epi32(d)), x, 8);
-                __m512d r = _mm512_sub_pd(centre[d], xj);
+                __m512d r = _mm512_sub_pd(centre[d], xj[d]);
                 if constexpr (Periodic) {  // r - L nearest(r / L), the nearest integer by adding 1.5 2^52
                     const __m512d shift = _mm512_set1_pd(6755399441055744.0);
                     const __m512d periods =

@@ -104,6 +104,18 @@ struct NeighbourList {
         solidIndex[i * capacity + k] = static_cast<std::int32_t>(j * 8 + solid);
         Eigen::Map<Vec<D>>(solidGradW.data() + (i * capacity + k) * D) = gradW;
     }
+    //- The fluid rows are padded to whole vectors of pairs (the vectorised loops then have no
+    //  scalar remainder): places [count, padded) hold the particle itself with a zero kernel
+    //  gradient, whose terms vanish exactly; the padding stops at the capacity
+    static constexpr std::size_t lanes = 8;
+    std::size_t padded(std::size_t count) const { return std::min((count + lanes - 1) / lanes * lanes, capacity); }
+    //- Fill particle i's fluid row from place count to padded(count)
+    void pad(std::size_t i, std::size_t count) {
+        for (std::size_t k = std::min(count, capacity); k < padded(count); ++k) {
+            fluidIndex[i * capacity + k] = static_cast<std::int32_t>(i);
+            for (int d = 0; d < D; ++d) fluidGradW[(i * capacity + k) * D + d] = 0;
+        }
+    }
     //- Close particle i's record; flags overflow when a count passed the capacity
     bool finish(std::size_t i, std::size_t nf, std::size_t ns) {
         fluidCount[i] = static_cast<std::int32_t>(nf);
@@ -214,11 +226,12 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
             std::int32_t* fluidRow = list.fluidIndex.data() + i * C;
             const std::size_t nf = compactWithin<D, Periodic>(grid, ranges, xi, x, kernel.support2,
                                                               static_cast<Label>(i), 1, 0, fluidRow, 0, C);
-            const std::size_t nfKept = std::min(nf, C);
+            const std::size_t nfKept = std::min(nf, C), nfPadded = list.padded(nfKept);
+            for (std::size_t k = nfKept; k < nfPadded; ++k) fluidRow[k] = static_cast<std::int32_t>(i);
             Real* fluidGradW = list.fluidGradW.data() + i * C * D;
             Real drho = 0;
 #pragma omp simd reduction(+ : drho)
-            for (std::size_t k = 0; k < nfKept; ++k) {
+            for (std::size_t k = 0; k < nfPadded; ++k) {
                 const std::size_t j = static_cast<std::size_t>(fluidRow[k]);
                 Real r[D], r2 = 0;
                 for (int d = 0; d < D; ++d) {
@@ -226,7 +239,7 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
                     if constexpr (Periodic) r[d] = grid.nearestImage(d, r[d]);
                     r2 += r[d] * r[d];
                 }
-                const Real F = kernel.gradientFactor(std::sqrt(r2));
+                const Real F = k < nfKept ? kernel.gradientFactor(std::sqrt(r2)) : Real(0);  // (0: the padding)
                 Real vDotGradW = 0, zIJ = 0;
                 for (int d = 0; d < D; ++d) {
                     const Real gradW = F * r[d];
@@ -371,6 +384,7 @@ void computeDensitySum(const RatesInput<D>& in, bool normalised, Real* density, 
         density[i] = sum.density(normalised);
         if (shift) (*shift->sums)[i] = sums;
         if (list.finish(i, nf, ns)) overflow = true;
+        list.pad(i, nf);
     }
     list.overflow = overflow;
 }
@@ -491,31 +505,38 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
         const bool contact = qI > 0;  // (q = 0: the plain pair term, exactly)
         if constexpr (VT == ViscosityType::artificial) {
             // the fluid pairs in a loop the compiler vectorises (omp simd): scalars only
-            const std::size_t nf = static_cast<std::size_t>(list.fluidCount[i]);
+            const std::size_t nf =
+                list.padded(static_cast<std::size_t>(list.fluidCount[i]));  // (terms of 0 past the count)
             const std::int32_t* row = list.fluidIndex.data() + i * C;
             const Real* gradW = list.fluidGradW.data() + i * C * D;
             const Real *x = f.x, *v = f.v, *rho = f.rho, *p = f.p, *m = f.m, *c = f.c;
             const Real inverseRhoI = inverseRho[i], cI = Energy ? c[i] : in.artificial.c;
-            const bool viscous = in.viscosity;
-            const CellGrid<D>& grid = *in.grid;
+            const Real viscous = in.viscosity ? 1 : 0;  // (a factor, not a branch: the loop stays vectorised)
+            const ArtificialViscosity artificial = in.artificial;
+            Real position[D], velocity[D], period[D], inversePeriod[D];  // (locals: loads the loop can hoist)
+            for (int d = 0; d < D; ++d) {
+                position[d] = xi[d], velocity[d] = vi[d];
+                period[d] = in.grid->length[d], inversePeriod[d] = in.grid->inverseLength[d];
+            }
             Real a0 = 0, a1 = 0, a2 = 0;
 #pragma omp simd reduction(+ : a0, a1, a2, de)
             for (std::size_t k = 0; k < nf; ++k) {
                 const std::size_t j = static_cast<std::size_t>(row[k]);
                 Real s = PressureGradient<PG>::factorOfInverse(pI, inverseRhoI, p[j], inverseRho[j]);
                 Real vDotGradW = 0;
-                if (viscous) {
+                {
                     Real vr = 0, r2 = 0;
                     for (int d = 0; d < D; ++d) {
-                        const Real r = grid.nearestImage(d, xi[d] - x[j * D + d]);
-                        vr += (vi[d] - v[j * D + d]) * r;
+                        Real r = position[d] - x[j * D + d];
+                        r -= period[d] * std::rint(r * inversePeriod[d]);  // (the nearest image; 0 if not periodic)
+                        vr += (velocity[d] - v[j * D + d]) * r;
                         r2 += r * r;
                     }
                     const Real cIJ = Energy ? 0.5 * (cI + c[j]) : cI;
-                    s += in.artificial.pi(vr, r2, rhoI, rho[j], cIJ);
+                    s += viscous * artificial.pi(vr, r2, rhoI, rho[j], cIJ);
                 }
                 if constexpr (Energy) {
-                    for (int d = 0; d < D; ++d) vDotGradW += (vi[d] - v[j * D + d]) * gradW[k * D + d];
+                    for (int d = 0; d < D; ++d) vDotGradW += (velocity[d] - v[j * D + d]) * gradW[k * D + d];
                     de += 0.5 * m[j] * s * vDotGradW;
                 }
                 const Real ms = m[j] * s;

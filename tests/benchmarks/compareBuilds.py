@@ -38,9 +38,13 @@ def main(argv):
         rounds = int(options[k + 1])
         del options[k:k + 2]
     ratios = {}
+    best = ({}, {})  # every round's figure, old and new: the best is the least disturbed by the machine's load
     for r in range(rounds):
         a = run(old, options)
         b = run(new, options)
+        for figures, rows in zip(best, (a, b)):
+            for key, value in rows.items():
+                figures.setdefault(key, []).append(value)
         for key in a:
             if key[0] == "bytes" or key not in b:
                 continue
@@ -51,7 +55,8 @@ def main(argv):
                   f"particle-steps/s, new/old {b[key] / a[key]:.2f}{memory}", flush=True)
     for key, v in ratios.items():
         print(f"dx {key[0]} threads {key[1]}: new/old median {statistics.median(v):.2f} "
-              f"(rounds {', '.join(f'{x:.2f}' for x in v)})")
+              f"(rounds {', '.join(f'{x:.2f}' for x in v)}); best new / best old "
+              f"{max(best[1][key]) / max(best[0][key]):.2f} ({max(best[0][key]):.3g}, {max(best[1][key]):.3g})")
 
 
 if __name__ == "__main__":
