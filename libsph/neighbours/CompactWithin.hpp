@@ -57,6 +57,20 @@ template <int D, bool Periodic>
                                                         x + j0 * D + 8);
                 xj[0] = _mm512_permutex2var_pd(a, _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14), b);
                 xj[1] = _mm512_permutex2var_pd(a, _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15), b);
+            } else if constexpr (D == 3) {  // 24 contiguous coordinates: three loads, then x, y and z apart
+                const int values = 3 * n;
+                const auto part = [&](int offset) {
+                    const int count = std::min(std::max(values - offset, 0), 8);
+                    return _mm512_maskz_loadu_pd(static_cast<__mmask8>((1u << count) - 1), x + j0 * D + offset);
+                };
+                const __m512d a = part(0), b = part(8), c = part(16);
+                // lanes from a and b first (indices 0-15), then the last ones from c (8 + index in c)
+                const auto apart = [&](__m512i fromAB, __m512i fromC) {
+                    return _mm512_permutex2var_pd(_mm512_permutex2var_pd(a, fromAB, b), fromC, c);
+                };
+                xj[0] = apart(_mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 10, 13));
+                xj[1] = apart(_mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), _mm512_setr_epi64(0, 1, 2, 3, 4, 8, 11, 14));
+                xj[2] = apart(_mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), _mm512_setr_epi64(0, 1, 2, 3, 4, 9, 12, 15));
             } else {
                 for (int d = 0; d < D; ++d)
                     xj[d] =

@@ -207,8 +207,16 @@ void Simulation<D>::printHeader(const std::string& startName) const {
     std::printf("sphSolve: %dD, %zu particles (", D, total);
     for (std::size_t s = 0; s < sys_.sets().size(); ++s)
         std::printf("%s%s %zu", s ? ", " : "", sys_.sets()[s].name().c_str(), sys_.sets()[s].size());
-    std::printf("), %d threads, %s precision\n", omp_get_max_threads(),
-                sizeof(Real) == sizeof(double) ? "double" : "single");
+        // the vector instructions the pair loops were compiled for (CMake option SPH_NATIVE)
+#if defined(__AVX512F__)
+    const char* simd = "AVX-512";
+#elif defined(__AVX2__)
+    const char* simd = "AVX2";
+#else
+    const char* simd = "SSE2";
+#endif
+    std::printf("), %d threads, %s precision, %s\n", omp_get_max_threads(),
+                sizeof(Real) == sizeof(double) ? "double" : "single", simd);
     std::printf("Run id: %s\n", runId().c_str());
     std::printf(
         "Scheme: %s kernel, h = %g m (%g dx), c0 = %g m/s, %s viscosity %g, "
