@@ -61,39 +61,6 @@ struct ParticleShifting {
         s.divergence -= volumeJ * rIJ.dot(gradW);
     }
 
-    //- The same sums as one array of scalars, for the vectorised pair loops (a reduction over
-    //  an array): gradient [0, D), plain [D, 2D), divergence 2D, density gradient [2D+1, 3D+1),
-    //  velocity gradient (column-major) [3D+1, 3D+1+D^2)
-    template <int D>
-    static constexpr int sumCount = 3 * D + 1 + D* D;
-    //- A fluid neighbour's terms (add, then addDifferences) into sum: volume V_j, kernel value W,
-    //  r_ij, grad_i W_ij, v_j - v_i and rho_j - rho_i
-    template <int D>
-    void addPair(Real* sum, Real volumeJ, Real W, const Real* rIJ, const Real* gradW, const Real* vJI,
-                 Real rhoJI) const {
-        const Real q = W * inverseWdx, q2 = q * q, tensile = volumeJ * (1 + R * q2 * q2);
-        Real rDotGradW = 0;
-        for (int a = 0; a < D; ++a) {
-            sum[a] += tensile * gradW[a];
-            sum[D + a] += volumeJ * gradW[a];
-            sum[2 * D + 1 + a] += volumeJ * rhoJI * gradW[a];
-            for (int b = 0; b < D; ++b) sum[3 * D + 1 + a + b * D] += volumeJ * gradW[a] * vJI[b];
-            rDotGradW += rIJ[a] * gradW[a];
-        }
-        sum[2 * D] -= volumeJ * rDotGradW;
-    }
-    //- Sums from that array, added to s
-    template <int D>
-    static void addArray(Sums<D>& s, const Real* sum) {
-        for (int a = 0; a < D; ++a) {
-            s.gradient[a] += sum[a];
-            s.plain[a] += sum[D + a];
-            s.densityGradient[a] += sum[2 * D + 1 + a];
-            for (int b = 0; b < D; ++b) s.velocityGradient(a, b) += sum[3 * D + 1 + a + b * D];
-        }
-        s.divergence += sum[2 * D];
-    }
-
     //- The shift of a particle from its sums; hUdt = h U dt, dx the particle spacing
     template <int D>
     Vec<D> shift(const Sums<D>& s, Real hUdt, Real dx) const {

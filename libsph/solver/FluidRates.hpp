@@ -300,30 +300,14 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
             }
             densityRate[i] = drho;
             if (shift) {  // the shift sums over the same pairs (ShiftSums)
-                // the fluid pairs vectorised (omp simd over an array of the sums)
-                const ParticleShifting shifting = *shift->shifting;
-                constexpr int N = ParticleShifting::sumCount<D>;
-                Real sum[N] = {};
-                Real position[D], velocity[D], period[D], inversePeriod[D];
-                for (int d = 0; d < D; ++d) {
-                    position[d] = xi[d], velocity[d] = vi[d];
-                    period[d] = Periodic ? grid.length[d] : 0, inversePeriod[d] = grid.inverseLength[d];
-                }
-#pragma omp simd reduction(+ : sum[:N])
+                ParticleShifting::Sums<D> sums;
                 for (std::size_t k = 0; k < nfKept; ++k) {
                     const std::size_t j = static_cast<std::size_t>(fluidRow[k]);
-                    Real r[D], vJI[D], r2 = 0;
-                    for (int d = 0; d < D; ++d) {
-                        r[d] = position[d] - x[j * D + d];
-                        if constexpr (Periodic) r[d] -= period[d] * std::rint(r[d] * inversePeriod[d]);
-                        r2 += r[d] * r[d];
-                        vJI[d] = v[j * D + d] - velocity[d];
-                    }
-                    shifting.addPair<D>(sum, volume[j], kernel.W(std::sqrt(r2)), r, fluidGradW + k * D, vJI,
-                                        rho[j] - rhoI);
+                    Vec<D> rIJ = Eigen::Map<const Vec<D>>(xi) - Eigen::Map<const Vec<D>>(x + j * D);
+                    grid.minimumImage(rIJ);
+                    const Eigen::Map<const Vec<D>> gradW(fluidGradW + k * D);
+                    shift->addFluid(sums, f, vi, rhoI, j, volume[j], kernel.W(rIJ.norm()), rIJ, gradW);
                 }
-                ParticleShifting::Sums<D> sums;
-                ParticleShifting::addArray<D>(sums, sum);
                 for (std::size_t k = 0; k < std::min(ns, C); ++k) {
                     const SolidNeighbours<D>& w = in.solids[solidRow[k] % 8];
                     const std::size_t j = static_cast<std::size_t>(solidRow[k] / 8);
