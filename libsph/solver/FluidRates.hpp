@@ -215,8 +215,8 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < f.n; ++i) volume[i] = f.m[i] / f.rho[i];
         // the cell ranges of the fluid and of each solid set, kept in 3D while the particles (in
-        // cell order) share a cell (25 rows a set: 8% of a 3D run's time; in 2D, 5 rows, keeping
-        // them measured 4% slower)
+        // cell order) share a cell (25 rows a set; in 2D, 5 rows, keeping them did not pay:
+        // etc/doc/performance.md)
         NeighbourRanges ranges;
         std::vector<NeighbourRanges> solidRanges(in.solids.size());
         long rangesCell = -1;
@@ -237,7 +237,7 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
             const std::size_t nf = compactWithin<D, Periodic>(grid, ranges, xi, x, kernel.support2,
                                                               static_cast<Label>(i), 1, 0, fluidRow, 0, C);
             const std::size_t nfKept = std::min(nf, C), nfPadded = list.padded(nfKept);
-            for (std::size_t k = nfKept; k < nfPadded; ++k) fluidRow[k] = static_cast<std::int32_t>(i);
+            list.pad(i, nfKept);
             Real* fluidGradW = list.fluidGradW.data() + i * C * D;
             Real drho = 0;
 #pragma omp simd reduction(+ : drho)

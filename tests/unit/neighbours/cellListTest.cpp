@@ -15,23 +15,32 @@ using namespace sph;
 
 namespace {
 
+// n random particles in the unit box, their cells (cellSize, reach; periodic along x) and
+// their positions in cell order
+template <int D>
+struct RandomParticles {
+    std::vector<Real> x, sorted;
+    CellGrid<D> grid;
+    CellList<D> cells;
+    RandomParticles(std::size_t n, unsigned seed, Real cellSize, long reach, bool periodic) : x(n * D), sorted(n * D) {
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<Real> u(0, 1);
+        for (auto& v : x) v = u(rng);
+        std::array<bool, D> axes{};
+        axes[0] = periodic;
+        grid = CellGrid<D>::cover({Vec<D>::Zero(), Vec<D>::Ones()}, cellSize, reach, axes);
+        EXPECT_EQ(cells.build(grid, x.data(), n), -1);
+        for (std::size_t k = 0; k < n; ++k)
+            for (int d = 0; d < D; ++d) sorted[k * D + d] = x[cells.order()[k] * D + d];
+    }
+};
+
 template <int D>
 void compareWithBruteForce(bool periodic = false) {
-    std::mt19937 rng(42);
-    std::uniform_real_distribution<Real> u(0, 1);
     const std::size_t n = 600;
     const Real radius = 0.11;
-    std::vector<Real> x(n * D);
-    for (auto& v : x) v = u(rng);
-    BoundBox<D> box{Vec<D>::Zero(), Vec<D>::Ones()};
-    std::array<bool, D> axes{};
-    axes[0] = periodic;
-    const auto grid = CellGrid<D>::cover(box, radius, 1, axes);
-    CellList<D> cells;
-    ASSERT_EQ(cells.build(grid, x.data(), n), -1);
-    std::vector<Real> sorted(n * D);
-    for (std::size_t k = 0; k < n; ++k)
-        for (int d = 0; d < D; ++d) sorted[k * D + d] = x[cells.order()[k] * D + d];
+    const RandomParticles<D> p(n, 42, radius, 1, periodic);
+    const auto& [x, sorted, grid, cells] = p;
     std::set<std::pair<Label, Label>> found, expected;
     for (std::size_t i = 0; i < n; ++i)
         forNeighbourRanges<D>(grid, cells.start(), cells.cellOfParticle()[i], [&](Label b, Label e) {
@@ -79,20 +88,10 @@ namespace {
 // room for only 3 neighbours the count is still right and the guard after the row untouched
 template <int D, bool Periodic>
 void compactMatchesPlainFilter() {
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<Real> u(0, 1);
     const std::size_t n = 800;
     const Real radius = 0.1;
-    std::vector<Real> x(n * D);
-    for (auto& v : x) v = u(rng);
-    std::array<bool, D> axes{};
-    axes[0] = Periodic;
-    const auto grid = CellGrid<D>::cover({Vec<D>::Zero(), Vec<D>::Ones()}, 0.5 * radius, 2, axes);
-    CellList<D> cells;
-    ASSERT_EQ(cells.build(grid, x.data(), n), -1);
-    std::vector<Real> sorted(n * D);
-    for (std::size_t k = 0; k < n; ++k)
-        for (int d = 0; d < D; ++d) sorted[k * D + d] = x[cells.order()[k] * D + d];
+    const RandomParticles<D> p(n, 7, 0.5 * radius, 2, Periodic);
+    const auto& [x, sorted, grid, cells] = p;
     const std::size_t capacity = 200, guard = 16;
     std::size_t total = 0;
     for (std::size_t i = 0; i < n; ++i) {
