@@ -61,6 +61,44 @@ struct ParticleShifting {
         s.divergence -= volumeJ * rIJ.dot(gradW);
     }
 
+    //- The same sums as lanes of partial sums, for the vectorised pair loops: term c of lane l
+    //  in s[c][l] (gradient, plain, divergence, density gradient, velocity gradient column by
+    //  column); total adds the lanes into a Sums
+    template <int D, int L>
+    struct Lanes {
+        static constexpr int count = 3 * D + 1 + D * D;
+        Real s[count][L] = {};
+        void addTo(Sums<D>& sums) const {
+            Real t[count];
+            for (int c = 0; c < count; ++c) {
+                t[c] = 0;
+                for (int l = 0; l < L; ++l) t[c] += s[c][l];
+            }
+            for (int a = 0; a < D; ++a) {
+                sums.gradient[a] += t[a];
+                sums.plain[a] += t[D + a];
+                sums.densityGradient[a] += t[2 * D + 1 + a];
+                for (int b = 0; b < D; ++b) sums.velocityGradient(a, b) += t[3 * D + 1 + a + b * D];
+            }
+            sums.divergence += t[2 * D];
+        }
+    };
+    //- A fluid neighbour into lane l: add and addDifferences in one (v_j - v_i, rho_j - rho_i)
+    template <int D, int L>
+    void add(Lanes<D, L>& s, std::size_t l, Real volumeJ, Real W, const Real* rIJ, const Real* gradW, const Real* vJI,
+             Real rhoJI) const {
+        const Real q = W * inverseWdx, q2 = q * q, tensile = volumeJ * (1 + R * q2 * q2);
+        Real rDotGradW = 0;
+        for (int a = 0; a < D; ++a) {
+            s.s[a][l] += tensile * gradW[a];
+            s.s[D + a][l] += volumeJ * gradW[a];
+            s.s[2 * D + 1 + a][l] += volumeJ * rhoJI * gradW[a];
+            for (int b = 0; b < D; ++b) s.s[3 * D + 1 + a + b * D][l] += volumeJ * gradW[a] * vJI[b];
+            rDotGradW += rIJ[a] * gradW[a];
+        }
+        s.s[2 * D][l] -= volumeJ * rDotGradW;
+    }
+
     //- The shift of a particle from its sums; hUdt = h U dt, dx the particle spacing
     template <int D>
     Vec<D> shift(const Sums<D>& s, Real hUdt, Real dx) const {

@@ -180,6 +180,35 @@ struct ShiftSums {
         const Real rhoJI = f.rho[j] - rhoI;
         ParticleShifting::addDifferences<D>(s, volumeJ, gradW, &vJI, &rhoJI);
     }
+    //- The fluid neighbours of a particle at xi (velocity vi, density rhoI): its row's padded
+    //  places [0, padded) with their kernel gradients, eight at a time in a vectorised loop
+    //  (the padding's zero gradient adds nothing), the remainder past a whole vector in lane 0
+    template <bool Periodic, class KernelAt>
+    void addFluidRow(ParticleShifting::Sums<D>& s, const CellGrid<D>& grid, const KernelAt& kernel,
+                     const FluidArrays<D>& f, const Real* volume, const Real* xi, const Real* vi, Real rhoI,
+                     const std::int32_t* row, const Real* gradW, std::size_t padded) const {
+        constexpr int L = 8;
+        ParticleShifting::Lanes<D, L> lanes;
+        const Real *x = f.x, *v = f.v, *rho = f.rho;
+        const auto pair = [&](std::size_t k, std::size_t l) __attribute__((always_inline)) {
+            const std::size_t j = static_cast<std::size_t>(row[k]);
+            Real r[D], vJI[D], r2 = 0;
+            for (int d = 0; d < D; ++d) {
+                r[d] = xi[d] - x[j * D + d];
+                if constexpr (Periodic) r[d] = grid.nearestImage(d, r[d]);
+                r2 += r[d] * r[d];
+                vJI[d] = v[j * D + d] - vi[d];
+            }
+            shifting->add(lanes, l, volume[j], kernel.W(std::sqrt(r2)), r, gradW + k * D, vJI, rho[j] - rhoI);
+        };
+        std::size_t k0 = 0;
+        for (; k0 + L <= padded; k0 += L) {
+#pragma omp simd simdlen(8)
+            for (std::size_t l = 0; l < L; ++l) pair(k0 + l, l);
+        }
+        for (std::size_t k = k0; k < padded; ++k) pair(k, 0);
+        lanes.addTo(s);
+    }
     //- Solid neighbour j: it holds the particle off the wall; a no-slip one drags the velocity
     void addSolid(ParticleShifting::Sums<D>& s, const SolidNeighbours<D>& w, const Real* vi, std::size_t j, Real W,
                   const Vec<D>& rIJ, const Vec<D>& gradW) const {
@@ -301,13 +330,8 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
             densityRate[i] = drho;
             if (shift) {  // the shift sums over the same pairs (ShiftSums)
                 ParticleShifting::Sums<D> sums;
-                for (std::size_t k = 0; k < nfKept; ++k) {
-                    const std::size_t j = static_cast<std::size_t>(fluidRow[k]);
-                    Vec<D> rIJ = Eigen::Map<const Vec<D>>(xi) - Eigen::Map<const Vec<D>>(x + j * D);
-                    grid.minimumImage(rIJ);
-                    const Eigen::Map<const Vec<D>> gradW(fluidGradW + k * D);
-                    shift->addFluid(sums, f, vi, rhoI, j, volume[j], kernel.W(rIJ.norm()), rIJ, gradW);
-                }
+                shift->template addFluidRow<Periodic>(sums, grid, kernel, f, volume, xi, vi, rhoI, fluidRow, fluidGradW,
+                                                      nfPadded);
                 for (std::size_t k = 0; k < std::min(ns, C); ++k) {
                     const SolidNeighbours<D>& w = in.solids[solidRow[k] % 8];
                     const std::size_t j = static_cast<std::size_t>(solidRow[k] / 8);

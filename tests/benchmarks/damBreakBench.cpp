@@ -9,8 +9,11 @@
 //     the floor, computed first on all threads; 0.05 s in 3D, the column collapsing): from
 //     rest the particles sit on the lattice and the passes run up to 2x faster than in the
 //     moving flow, which would flatter the figures.
+//     -scheme slamming runs the slamming tutorials' pair work instead (wedgeEntry's scheme
+//     without its damping layer: h = 2 dx, particle shifting; 2.4x the pairs of h = 1.3 dx).
 // Usage
-//     damBreakBench [-dimension 2|3] [-steps N] [-dx a,b,...] [-threads 1,2] [-developTime T]
+//     damBreakBench [-dimension 2|3] [-scheme damBreak|slamming] [-steps N] [-dx a,b,...]
+//                   [-threads 1,2] [-developTime T]
 
 #include "generation/ParticleGenerator.hpp"
 #include "io/TimeFolder.hpp"
@@ -47,8 +50,9 @@ std::string read(const fs::path& file) {
     return text.str();
 }
 
-// The 2D tutorial at spacing dx; in 3D its scheme and fluid on a 3D column and tank
-fs::path makeCase(int dimension, double dx) {
+// The 2D tutorial at spacing dx; in 3D its scheme and fluid on a 3D column and tank; with
+// slamming, wedgeEntry's scheme
+fs::path makeCase(int dimension, double dx, bool slamming) {
     const fs::path tutorial = fs::path(SPH_SOURCE_DIR) / "tutorials" / "damBreak";
     const fs::path root = fs::temp_directory_path() / ("damBreakBench." + std::to_string(::getpid()));
     fs::remove_all(root);
@@ -76,6 +80,9 @@ fluid:
             << std::regex_replace(std::regex_replace(properties, std::regex("c0: [0-9.]+"), "c0: 34.31"),
                                   std::regex("gravity:.*"), "gravity: [0, 0, -9.81]");
     }
+    if (slamming)  // wedgeEntry's pair work (its damping layer would change the dam break's flow)
+        std::ofstream(root / "system" / "sphSchemes")
+            << "kernel: wendlandC2\nhdx: 2\nshifting: {type: fickian, coefficient: 1}\n";
     const sph::Case c(root);
     if (dimension == 2)
         sph::writeTimeFolder(c, "0", 0.0, sph::generateParticles<2>(sph::GenerationSpec<2>::read(c)));
@@ -103,8 +110,8 @@ double residentBytes() {
 }
 
 template <int D>
-void bench(double dx, const std::vector<double>& threads, int steps, double developTime) {
-    const fs::path root = makeCase(D, dx);
+void bench(double dx, const std::vector<double>& threads, int steps, double developTime, bool slamming) {
+    const fs::path root = makeCase(D, dx, slamming);
     develop<D>(root, developTime);
     for (const double t : threads) {
         omp_set_num_threads(static_cast<int>(t));
@@ -133,12 +140,15 @@ void bench(double dx, const std::vector<double>& threads, int steps, double deve
 
 int main(int argc, char** argv) {
     int steps = 400, dimension = 2;
+    std::string scheme = "damBreak";
     double developTime = -1;
     std::vector<double> spacings, threads{1, 2};
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string o = argv[i];
         if (o == "-steps")
             steps = std::atoi(argv[i + 1]);
+        else if (o == "-scheme")
+            scheme = argv[i + 1];
         else if (o == "-dimension")
             dimension = std::atoi(argv[i + 1]);
         else if (o == "-dx")
@@ -150,22 +160,24 @@ int main(int argc, char** argv) {
         else
             dimension = 0;
     }
-    if ((dimension != 2 && dimension != 3) || argc % 2 == 0) {
+    if ((dimension != 2 && dimension != 3) || argc % 2 == 0 || (scheme != "damBreak" && scheme != "slamming")) {
         std::fprintf(stderr,
-                     "usage: damBreakBench [-dimension 2|3] [-steps N] [-dx a,b] [-threads 1,2] [-developTime T]\n");
+                     "usage: damBreakBench [-dimension 2|3] [-scheme damBreak|slamming] [-steps N] [-dx a,b] "
+                     "[-threads 1,2] [-developTime T]\n");
         return 1;
     }
     if (spacings.empty()) spacings = dimension == 2 ? std::vector<double>{0.01, 0.005} : std::vector<double>{0.01};
     if (developTime < 0) developTime = dimension == 2 ? 0.3 : 0.05;
     if (!std::getenv("SPH_ETC")) setenv("SPH_ETC", (std::string(SPH_SOURCE_DIR) + "/etc").c_str(), 1);
-    std::printf("%dD dam break (tutorials/damBreak's scheme), %d steps from t = %g s\n\n", dimension, steps,
-                developTime);
+    const bool slamming = scheme == "slamming";
+    std::printf("%dD dam break (tutorials/%s's scheme), %d steps from t = %g s\n\n", dimension,
+                slamming ? "wedgeEntry" : "damBreak", steps, developTime);
     std::printf("%8s %8s %9s %8s %10s %16s %16s %22s %16s\n", "dx [m]", "fluid", "all", "threads", "wall [s]",
                 "particle-steps/s", "pairs/s", "wall s per simulated s", "bytes/particle");
     for (const double dx : spacings) {
         if (dimension == 2)
-            bench<2>(dx, threads, steps, developTime);
+            bench<2>(dx, threads, steps, developTime, slamming);
         else
-            bench<3>(dx, threads, steps, developTime);
+            bench<3>(dx, threads, steps, developTime, slamming);
     }
 }
