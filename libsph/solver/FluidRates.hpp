@@ -75,7 +75,16 @@ template <int D>
 struct NeighbourList {
     std::size_t capacity = 0;
     std::vector<std::int32_t> fluidCount, solidCount, fluidIndex, solidIndex;  // solidIndex: j * 8 + solid
-    std::vector<Real> fluidGradW, solidGradW;
+    //- The fluid pairs' kernel gradients are kept in single precision (to 6e-8 relative, far
+    //  below the method's error): a third less list memory and traffic; the pair terms are
+    //  summed in Real. A pair's two gradients round alike (grad_j W_ji = -grad_i W_ij), so the
+    //  fluid's momentum stays conserved, and the energy and momentum equations read the same
+    //  value. The solid pairs' stay in Real: the loads on the solids (SolidLoads.hpp) balance
+    //  them to round-off.
+    using Stored = float;
+    using StoredVec = Eigen::Matrix<Stored, D, 1>;
+    std::vector<Stored> fluidGradW;
+    std::vector<Real> solidGradW;
     bool overflow = false;
     //- Per fluid particle, computed at the start of each pass so that the pair loops do not
     //  divide: the volume m/rho (density pass) and 1/rho (acceleration and energy passes,
@@ -96,7 +105,7 @@ struct NeighbourList {
     void addFluid(std::size_t i, std::size_t k, Label j, const Vec<D>& gradW) {
         if (k >= capacity) return;
         fluidIndex[i * capacity + k] = static_cast<std::int32_t>(j);
-        Eigen::Map<Vec<D>>(fluidGradW.data() + (i * capacity + k) * D) = gradW;
+        Eigen::Map<StoredVec>(fluidGradW.data() + (i * capacity + k) * D) = gradW.template cast<Stored>();
     }
     //- Record particle j of solid set `solid` as the k-th solid neighbour of i
     void addSolid(std::size_t i, std::size_t k, long solid, Label j, const Vec<D>& gradW) {
@@ -115,6 +124,13 @@ struct NeighbourList {
             fluidIndex[i * capacity + k] = static_cast<std::int32_t>(i);
             for (int d = 0; d < D; ++d) fluidGradW[(i * capacity + k) * D + d] = 0;
         }
+    }
+    //- The k-th fluid and solid neighbours' kernel gradients of particle i
+    Vec<D> fluidGradient(std::size_t i, std::size_t k) const {
+        return Eigen::Map<const StoredVec>(fluidGradW.data() + (i * capacity + k) * D).template cast<Real>();
+    }
+    Vec<D> solidGradient(std::size_t i, std::size_t k) const {
+        return Eigen::Map<const Vec<D>>(solidGradW.data() + (i * capacity + k) * D);
     }
     //- Close particle i's record; flags overflow when a count passed the capacity
     bool finish(std::size_t i, std::size_t nf, std::size_t ns) {
@@ -186,20 +202,22 @@ struct ShiftSums {
     template <bool Periodic, class KernelAt>
     void addFluidRow(ParticleShifting::Sums<D>& s, const CellGrid<D>& grid, const KernelAt& kernel,
                      const FluidArrays<D>& f, const Real* volume, const Real* xi, const Real* vi, Real rhoI,
-                     const std::int32_t* row, const Real* gradW, std::size_t padded) const {
+                     const std::int32_t* row, const typename NeighbourList<D>::Stored* gradW,
+                     std::size_t padded) const {
         constexpr int L = 8;
         ParticleShifting::Lanes<D, L> lanes;
         const Real *x = f.x, *v = f.v, *rho = f.rho;
         const auto pair = [&](std::size_t k, std::size_t l) __attribute__((always_inline)) {
             const std::size_t j = static_cast<std::size_t>(row[k]);
-            Real r[D], vJI[D], r2 = 0;
+            Real r[D], vJI[D], g[D], r2 = 0;
             for (int d = 0; d < D; ++d) {
                 r[d] = xi[d] - x[j * D + d];
                 if constexpr (Periodic) r[d] = grid.nearestImage(d, r[d]);
                 r2 += r[d] * r[d];
                 vJI[d] = v[j * D + d] - vi[d];
+                g[d] = gradW[k * D + d];
             }
-            shifting->add(lanes, l, volume[j], kernel.W(std::sqrt(r2)), r, gradW + k * D, vJI, rho[j] - rhoI);
+            shifting->add(lanes, l, volume[j], kernel.W(std::sqrt(r2)), r, g, vJI, rho[j] - rhoI);
         };
         std::size_t k0 = 0;
         for (; k0 + L <= padded; k0 += L) {
@@ -267,7 +285,7 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
                                                               static_cast<Label>(i), 1, 0, fluidRow, 0, C);
             const std::size_t nfKept = std::min(nf, C), nfPadded = list.padded(nfKept);
             list.pad(i, nfKept);
-            Real* fluidGradW = list.fluidGradW.data() + i * C * D;
+            typename NeighbourList<D>::Stored* fluidGradW = list.fluidGradW.data() + i * C * D;
             Real drho = 0;
 #pragma omp simd reduction(+ : drho)
             for (std::size_t k = 0; k < nfPadded; ++k) {
@@ -293,7 +311,7 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
             if constexpr (DT == DensityDiffusionType::antuono)
                 for (std::size_t k = 0; k < nfKept; ++k) {
                     const std::size_t j = static_cast<std::size_t>(fluidRow[k]);
-                    const Eigen::Map<const Vec<D>> gradW(fluidGradW + k * D);
+                    const Vec<D> gradW = list.fluidGradient(i, k);
                     drho += diffusion.template gradientCorrection<D>(in.densityGradient + i * D,
                                                                      in.densityGradient + j * D, gradW, volume[j]);
                 }
@@ -337,7 +355,7 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
                     const std::size_t j = static_cast<std::size_t>(solidRow[k] / 8);
                     Vec<D> rIJ = Eigen::Map<const Vec<D>>(xi) - Eigen::Map<const Vec<D>>(w.x + j * D);
                     grid.minimumImage(rIJ);
-                    const Eigen::Map<const Vec<D>> gradW(solidGradW + k * D);
+                    const Vec<D> gradW = list.solidGradient(i, k);
                     shift->addSolid(sums, w, vi, j, kernel.W(rIJ.norm()), rIJ, gradW);
                 }
                 (*shift->sums)[i] = sums;
@@ -465,7 +483,7 @@ void computeShearRate(const RatesInput<D>& in, const NeighbourList<D>& list, Rea
         Mat<D> eps = Mat<D>::Zero();
         for (std::int32_t k = 0; k < list.fluidCount[i]; ++k) {
             const std::size_t j = static_cast<std::size_t>(list.fluidIndex[i * C + k]);
-            const Eigen::Map<const Vec<D>> gradW(list.fluidGradW.data() + (i * C + k) * D);
+            const Vec<D> gradW = list.fluidGradient(i, k);
             ViscousStress::addShearRate<D>(eps, f.m[j] / f.rho[j], (Eigen::Map<const Vec<D>>(f.v + j * D) - vi).eval(),
                                            gradW.eval());
         }
@@ -474,7 +492,7 @@ void computeShearRate(const RatesInput<D>& in, const NeighbourList<D>& list, Rea
             const SolidNeighbours<D>& w = in.solids[code % 8];
             if (!w.viscous) continue;
             const std::size_t j = static_cast<std::size_t>(code / 8);
-            const Eigen::Map<const Vec<D>> gradW(list.solidGradW.data() + (i * C + k) * D);
+            const Vec<D> gradW = list.solidGradient(i, k);
             ViscousStress::addShearRate<D>(eps, w.m[j] / w.rho[j],
                                            (Eigen::Map<const Vec<D>>(w.viscousVelocity + j * D) - vi).eval(),
                                            gradW.eval());
@@ -514,7 +532,7 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
                 const std::int32_t code = list.solidIndex[i * C + k];
                 const SolidNeighbours<D>& w = in.solids[code % 8];
                 if (!w.normal) continue;
-                const Eigen::Map<const Vec<D>> gradW(list.solidGradW.data() + (i * C + k) * D);
+                const Vec<D> gradW = list.solidGradient(i, k);
                 normalI += gradW.norm() * Eigen::Map<const Vec<D>>(w.normal + (code / 8) * D);
             }
             const Real length = normalI.norm();
@@ -541,7 +559,7 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             const std::size_t nf =
                 list.padded(static_cast<std::size_t>(list.fluidCount[i]));  // (terms of 0 past the count)
             const std::int32_t* row = list.fluidIndex.data() + i * C;
-            const Real* gradW = list.fluidGradW.data() + i * C * D;
+            const typename NeighbourList<D>::Stored* gradW = list.fluidGradW.data() + i * C * D;
             const Real *x = f.x, *v = f.v, *rho = f.rho, *p = f.p, *m = f.m, *c = f.c;
             const Real inverseRhoI = inverseRho[i], cI = Energy ? c[i] : in.artificial.c;
             const Real viscous = in.viscosity ? 1 : 0;  // (a factor, not a branch: the loop stays vectorised)
@@ -583,7 +601,7 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
         } else
             for (std::int32_t k = 0; k < list.fluidCount[i]; ++k) {
                 const std::size_t j = static_cast<std::size_t>(list.fluidIndex[i * C + k]);
-                const Eigen::Map<const Vec<D>> gradW(list.fluidGradW.data() + (i * C + k) * D);
+                const Vec<D> gradW = list.fluidGradient(i, k);
                 const Real rhoJ = f.rho[j];
                 const Real s = fluidPairFactor<D, PG, VT>(in, inverseRho, i, j, xi, vi);
                 if constexpr (Energy) de += 0.5 * f.m[j] * s * (vi - Eigen::Map<const Vec<D>>(f.v + j * D)).dot(gradW);
@@ -602,7 +620,7 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             const std::int32_t code = list.solidIndex[i * C + k];
             const SolidNeighbours<D>& w = in.solids[code % 8];
             const std::size_t j = static_cast<std::size_t>(code / 8);
-            const Eigen::Map<const Vec<D>> gradW(list.solidGradW.data() + (i * C + k) * D);
+            const Vec<D> gradW = list.solidGradient(i, k);
             const Real rhoJ = w.rho[j];
             Real s = contact && w.normal
                          ? in.impact.template factor<PG>(pI, rhoI, w.p[j], rhoJ, qI, vnI,
@@ -649,7 +667,7 @@ void computeEnergyRateOf(const RatesInput<D>& in, const NeighbourList<D>& list, 
         Real r = 0;
         for (std::int32_t k = 0; k < list.fluidCount[i]; ++k) {
             const std::size_t j = static_cast<std::size_t>(list.fluidIndex[i * C + k]);
-            const Eigen::Map<const Vec<D>> gradW(list.fluidGradW.data() + (i * C + k) * D);
+            const Vec<D> gradW = list.fluidGradient(i, k);
             const Real s = fluidPairFactor<D, PG, VT>(in, inverseRho, i, j, xi, vi);
             r += 0.5 * f.m[j] * s * (wi - Eigen::Map<const Vec<D>>(w + j * D)).dot(gradW);
         }

@@ -144,7 +144,8 @@ void FluidSystem<D>::buildCells(Real support) {
         std::size_t stateBytes = 0;
         for (const auto& s : sets_) stateBytes += s.bytes();
         const double need =
-            double(fluid.size()) * neighbours_.capacity * 2 * (sizeof(std::int32_t) + D * sizeof(Real)) +
+            double(fluid.size()) * neighbours_.capacity *
+                (2 * sizeof(std::int32_t) + D * (sizeof(typename NeighbourList<D>::Stored) + sizeof(Real))) +
             4.0 * stateBytes;  // the state, its sort buffers, images and integrator copies
         const double have = availableMemoryBytes();
         if (need > have)

@@ -1381,14 +1381,14 @@ def leaving_domain():
     c.clean()
 
 
-def fluid_in_walls(d, inside_lo, inside_hi, wall_top=None):
+def fluid_in_walls(d, inside_lo, inside_hi, wall_top=None, depth=0.1):
     """The fluid particles of state d inside the walls of a box tank with inside [inside_lo,
-    inside_hi]: more than 0.1 dx past its surface (the first wall particles lie 0.5 dx past
+    inside_hi]: more than depth dx past its surface (the first wall particles lie 0.5 dx past
     it; a particle at the surface is in contact), within the walls' layers (below wall_top
     where the tank's top is open)."""
     walls_lo, walls_hi = inside_lo - 3 * d["dx"], inside_hi + 3 * d["dx"]
     x = d["x"][:, :2]
-    tolerance = 0.1 * d["dx"]
+    tolerance = depth * d["dx"]
     outside = (x < inside_lo - tolerance).any(axis=1) | (x > inside_hi + tolerance).any(axis=1)
     within = (x >= walls_lo).all(axis=1) & (x <= walls_hi).all(axis=1)
     if wall_top is not None:
@@ -1401,11 +1401,12 @@ def wall_jet():
     the impact, the jets along the walls, their return. With the walls' contact and backstop
     (the defaults) and with the backstop alone the run goes through and no fluid particle is
     inside the walls (more than 0.1 dx past their surface) in any state written every 2 ms;
-    with the contact alone at most two particle-states are (a droplet skimming a wall); with
-    neither many are, and the run may blow up."""
+    with the contact alone none is more than 0.25 dx past it and at most one more than 0.1 dx
+    in a state (a droplet skimming a wall); with neither many are, deeper, and the run may
+    blow up."""
     variants = {"contact and backstop": "impact: acoustic", "contact alone": "impact: acoustic, backstop: none",
                 "backstop alone": "impact: none, backstop: surface", "neither": "impact: none, backstop: none"}
-    counts, stopped = {}, {}
+    counts, deep, stopped = {}, {}, {}
     for name, keys in variants.items():
         c = Case(bindir, srcdir, "damBreak")
         c.write("system/sphGenerateDict", "dimension: 2\ndx: 0.01\ntank:\n  shape: {type: box, min: [0, 0], max: [1.5, 1]}\n"
@@ -1417,20 +1418,24 @@ def wall_jet():
         c.run("sphGenerate")
         stopped[name] = c.run("sphSolve", check=name != "neither").returncode != 0
         lo, hi = np.array([0.0, 0.0]), np.array([1.5, 1.0])
-        counts[name] = [fluid_in_walls(c.read(f), lo, hi) for _, f in c.times()]
+        states = [c.read(f) for _, f in c.times()]
+        counts[name] = [fluid_in_walls(d, lo, hi) for d in states]
+        deep[name] = [fluid_in_walls(d, lo, hi, depth=0.25) for d in states]
         c.clean()
     for name in ("contact and backstop", "backstop alone"):
         n = counts[name]
         report(failures, f"{name}: no particle inside the walls in {len(n)} states (most {max(n)})",
                max(n) == 0 and len(n) == 151)
-    # the contact alone holds the jets but not every droplet skimming a wall: at most two
-    # particle-states just past 0.1 dx (with neither: hundreds; the backstop stops the droplet)
-    n = counts["contact alone"]
-    report(failures, f"contact alone: {sum(n)} particle-state(s) inside the walls in {len(n)} states (at most 2)",
-           sum(n) <= 2 and len(n) == 151)
-    off = counts["neither"]
+    # the contact alone holds the jets but not every droplet skimming a wall: one particle at
+    # a time may pass 0.1 dx, none 0.25 dx (with neither: many, deeper; the backstop stops
+    # the droplet). A droplet's skim is round-off sensitive: a count of states would not be.
+    n, d = counts["contact alone"], deep["contact alone"]
+    report(failures, f"contact alone: none 0.25 dx inside the walls in {len(n)} states, most {max(n)} past 0.1 dx in "
+           f"a state ({sum(n)} particle-states)", max(d) == 0 and max(n) <= 1 and len(n) == 151)
+    off, offDeep = counts["neither"], deep["neither"]
     report(failures, f"with neither particles enter the walls (most {max(off)} in one state, in {np.count_nonzero(off)} "
-           f"states{', then the run blew up' if stopped['neither'] else ''})", max(off) >= 5)
+           f"states; {max(offDeep)} past 0.25 dx{', then the run blew up' if stopped['neither'] else ''})",
+           max(off) >= 5 and max(offDeep) >= 1)
 
 
 def dam_break_impact():

@@ -11,6 +11,11 @@ using sph::test::LatticeFluid;
 
 namespace {
 
+// The acceleration pass and the terms after it read the kernel gradients the density pass
+// kept in single precision (NeighbourList::Stored, 6e-8 relative): what the lattice sums
+// below carry beyond double round-off (measured 1.1e-8)
+constexpr Real listRoundOff = 1e-7;
+
 // sum_j V_j (x_j - x_i)_x dW_ij/dx_i over the lattice: the discrete first moment that an exact
 // gradient would have as 1 (a regular lattice gives it direction-independent)
 template <class K>
@@ -46,7 +51,8 @@ void checkPressureGradient(Real hdx, Real consistency) {
         for (std::size_t i = 0; i < L.set.size(); ++i) {
             if (!L.interior(i, K::support)) continue;
             const Vec<2> expected = -M * G / L.rho0;
-            EXPECT_NEAR((Eigen::Map<Vec<2>>(a.data() + 2 * i) - expected).norm() / expected.norm(), 0, 1e-9) << K::name;
+            EXPECT_NEAR((Eigen::Map<Vec<2>>(a.data() + 2 * i) - expected).norm() / expected.norm(), 0, listRoundOff)
+                << K::name;
             ++checked;
         }
         EXPECT_GT(checked, 100);
@@ -161,7 +167,7 @@ TEST(laminarViscosity, quadraticVelocityGivesNuLaplacian) {
     EXPECT_NEAR(moment, 1.0, 0.03);
     for (std::size_t i = 0; i < L.set.size(); ++i)
         if (L.interior(i, 2)) {
-            EXPECT_NEAR(a[2 * i], 2 * c * nu * moment, 1e-9 * 2 * c * nu);
+            EXPECT_NEAR(a[2 * i], 2 * c * nu * moment, listRoundOff * 2 * c * nu);
             EXPECT_NEAR(a[2 * i + 1], 0, 1e-12);
         }
 }
@@ -177,8 +183,8 @@ TEST(viscousStress, shearRateOfALinearVelocityIsExactToTheLatticeMoment) {
     int checked = 0;
     for (std::size_t i = 0; i < L.set.size(); ++i)
         if (L.interior(i, CubicSpline::support)) {
-            EXPECT_NEAR(eps[4 * i + 1], (a + b) * M, 1e-9);  // column-major: (1, 0)
-            EXPECT_NEAR(eps[4 * i + 2], (a + b) * M, 1e-9);
+            EXPECT_NEAR(eps[4 * i + 1], (a + b) * M, listRoundOff);  // column-major: (1, 0)
+            EXPECT_NEAR(eps[4 * i + 2], (a + b) * M, listRoundOff);
             EXPECT_NEAR(eps[4 * i], 0, 1e-9);
             EXPECT_NEAR(eps[4 * i + 3], 0, 1e-9);
             ++checked;
@@ -202,7 +208,7 @@ TEST(viscousStress, quadraticVelocityGivesNuLaplacian) {
     int checked = 0;
     for (std::size_t i = 0; i < L.set.size(); ++i)
         if (L.interior(i, 2 * CubicSpline::support)) {
-            EXPECT_NEAR(acc[2 * i], 2 * c * nu * M * M, 1e-9 * 2 * c * nu);
+            EXPECT_NEAR(acc[2 * i], 2 * c * nu * M * M, listRoundOff * 2 * c * nu);
             EXPECT_NEAR(acc[2 * i + 1], 0, 1e-12);
             ++checked;
         }
@@ -255,7 +261,7 @@ TEST(densityDiffusion, antuonoVanishesForAnyLinearDensity) {
         largestMC = std::max(largestMC, std::fabs(rateMC[i]));
     }
     EXPECT_GT(largestMC, 1.0);
-    EXPECT_LT(largestA, 1e-9 * largestMC);
+    EXPECT_LT(largestA, listRoundOff * largestMC);
 }
 
 namespace {
@@ -284,8 +290,7 @@ std::vector<Real> shifts(LatticeFluid& L, Real hUdt, Real maxShift = 1e9, std::v
             for (std::int32_t k = 0; k < list.fluidCount[i]; ++k) {
                 const std::size_t j = static_cast<std::size_t>(list.fluidIndex[i * list.capacity + k]);
                 const Vec<2> r = L.x(i) - L.x(j);
-                shifting.add<2>(s, L.dx * L.dx, kernel.W(r.norm()), r,
-                                Eigen::Map<const Vec<2>>(list.fluidGradW.data() + (i * list.capacity + k) * 2).eval());
+                shifting.add<2>(s, L.dx * L.dx, kernel.W(r.norm()), r, list.fluidGradient(i, k));
             }
             (*divergence)[i] = s.divergence;
         }
