@@ -76,7 +76,7 @@ struct NeighbourList {
     std::size_t capacity = 0;
     std::vector<std::int32_t> fluidCount, solidCount, fluidIndex, solidIndex;  // solidIndex: j * 8 + solid
     //- The fluid pairs' kernel gradients are kept in single precision (to 6e-8 relative, far
-    //  below the method's error): a third less list memory and traffic; the pair terms are
+    //  below the method's error): the fluid rows' memory and traffic 40% less; the pair terms are
     //  summed in Real. A pair's two gradients round alike (grad_j W_ji = -grad_i W_ij), so the
     //  fluid's momentum stays conserved, and the energy and momentum equations read the same
     //  value. The solid pairs' stay in Real: the loads on the solids (SolidLoads.hpp) balance
