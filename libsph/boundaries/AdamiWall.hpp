@@ -20,55 +20,94 @@
 #include "core/Types.hpp"
 #include "kernels/Kernels.hpp"
 #include "neighbours/CellList.hpp"
+#include "neighbours/CompactWithin.hpp"
 #include "particles/ParticleViews.hpp"
 #include "physics/EquationOfState.hpp"
 
 namespace sph {
 
+//- Per wall particle, the fluid within the support compacted first (compactWithin), then
+//  the sums in a loop the compiler vectorises, as the density pass does
+template <int D, class Kernel, bool Periodic>
+void extrapolateWallPressureOf(const CellGrid<D>& grid, const std::vector<Label>& fluidStart,
+                               const FluidArrays<D>& fluid, const std::vector<long>& wallCells, SolidArrays<D> wall,
+                               const Vec<D>& gravity, Real h, const EquationOfState& eos,
+                               const FluidNeighbours<D>* image) {
+    const KernelAt<Kernel, D> kernel(h);
+#pragma omp parallel
+    {
+        // the fluid's and the image's cell ranges, kept while the wall particles (in cell
+        // order) share a cell
+        NeighbourRanges fluidRanges, imageRanges;
+        long rangesCell = -1;
+        std::vector<std::int32_t> row;  // the fluid within the support of a wall particle (grown, never shrunk)
+#pragma omp for schedule(static)
+        for (std::size_t w = 0; w < wall.n; ++w) {
+            const Real* xw = wall.x + w * D;
+            const Vec<D> g = gravity - (wall.particleAcceleration
+                                            ? Vec<D>(Eigen::Map<const Vec<D>>(wall.particleAcceleration + w * D))
+                                            : wall.acceleration);
+            Real sumW = 0, sumPW = 0, sumRhoRW[3] = {0, 0, 0}, sumVW[3] = {0, 0, 0};
+            if (wallCells[w] != rangesCell) {
+                gatherNeighbourRanges<D>(grid, fluidStart, wallCells[w], fluidRanges);
+                if (image) gatherNeighbourRanges<D>(grid, *image->start, wallCells[w], imageRanges);
+                rangesCell = wallCells[w];
+            }
+            auto gather = [&](const NeighbourRanges& ranges, const FluidArrays<D>& from) {
+                std::size_t candidates = 0;
+                for (int k = 0; k < ranges.count; ++k)
+                    candidates += static_cast<std::size_t>(ranges.end(k) - ranges.begin(k));
+                if (row.size() < candidates + 8) row.resize(candidates + 8);
+                const std::size_t n = compactWithin<D, Periodic>(grid, ranges, xw, from.x, kernel.support2, -1, 1, 0,
+                                                                 row.data(), 0, row.size());
+                const Real *x = from.x, *v = from.v, *p = from.p, *rho = from.rho;
+                const std::int32_t* js = row.data();
+                Real sW = 0, sP = 0, r0 = 0, r1 = 0, r2 = 0, v0 = 0, v1 = 0, v2 = 0;
+#pragma omp simd reduction(+ : sW, sP, r0, r1, r2, v0, v1, v2)
+                for (std::size_t k = 0; k < n; ++k) {
+                    const std::size_t j = static_cast<std::size_t>(js[k]);
+                    Real r[D], rr = 0;
+                    for (int d = 0; d < D; ++d) {
+                        r[d] = xw[d] - x[j * D + d];
+                        if constexpr (Periodic) r[d] = grid.nearestImage(d, r[d]);
+                        rr += r[d] * r[d];
+                    }
+                    const Real W = kernel.W(std::sqrt(rr)), rhoW = rho[j] * W;
+                    sW += W;
+                    sP += p[j] * W;
+                    r0 += rhoW * r[0], v0 += W * v[j * D];
+                    if constexpr (D > 1) r1 += rhoW * r[1], v1 += W * v[j * D + 1];
+                    if constexpr (D > 2) r2 += rhoW * r[2], v2 += W * v[j * D + 2];
+                }
+                sumW += sW, sumPW += sP;
+                sumRhoRW[0] += r0, sumRhoRW[1] += r1, sumRhoRW[2] += r2;
+                sumVW[0] += v0, sumVW[1] += v1, sumVW[2] += v2;
+            };
+            gather(fluidRanges, fluid);
+            if (image) gather(imageRanges, image->arrays);
+            const Eigen::Map<const Vec<D>> vw(wall.v + w * D), rhoRW(sumRhoRW), vW(sumVW);
+            Eigen::Map<Vec<D>> viscous(wall.viscousVelocity + w * D);
+            if (sumW > 0) {
+                wall.p[w] = eos.floored((sumPW + g.dot(rhoRW)) / sumW);
+                wall.rho[w] = eos.density(wall.p[w]);
+                viscous = 2 * vw - vW / sumW;
+            } else {
+                wall.p[w] = eos.backgroundPressure;
+                wall.rho[w] = eos.rho0;
+                viscous = vw;
+            }
+        }
+    }
+}
+
 template <int D, class Kernel>
 void extrapolateWallPressure(const CellGrid<D>& grid, const std::vector<Label>& fluidStart, const FluidArrays<D>& fluid,
                              const std::vector<long>& wallCells, SolidArrays<D> wall, const Vec<D>& gravity, Real h,
                              const EquationOfState& eos, const FluidNeighbours<D>* image = nullptr) {
-    const KernelAt<Kernel, D> kernel(h);
-    const Real support2 = kernel.support2;
-#pragma omp parallel for schedule(static)
-    for (std::size_t w = 0; w < wall.n; ++w) {
-        const Eigen::Map<const Vec<D>> xw(wall.x + w * D);
-        const Vec<D> g =
-            gravity - (wall.particleAcceleration ? Vec<D>(Eigen::Map<const Vec<D>>(wall.particleAcceleration + w * D))
-                                                 : wall.acceleration);
-        Real sumW = 0, sumPW = 0;
-        Vec<D> sumRhoRW = Vec<D>::Zero(), sumVW = Vec<D>::Zero();
-        auto gather = [&](const std::vector<Label>& start, const FluidArrays<D>& from) {
-            NeighbourRanges ranges;
-            gatherNeighbourRanges<D>(grid, start, wallCells[w], ranges);
-            for (int k = 0; k < ranges.count; ++k)
-                for (Label f = ranges.begin(k); f < ranges.end(k); ++f) {
-                    Vec<D> r = xw - Eigen::Map<const Vec<D>>(from.x + f * D);
-                    grid.minimumImage(r);
-                    const Real r2 = r.squaredNorm();
-                    if (r2 >= support2) continue;
-                    const Real W = kernel.W(std::sqrt(r2));
-                    sumW += W;
-                    sumPW += from.p[f] * W;
-                    sumRhoRW += (from.rho[f] * W) * r;
-                    sumVW += W * Eigen::Map<const Vec<D>>(from.v + f * D);
-                }
-        };
-        gather(fluidStart, fluid);
-        if (image) gather(*image->start, image->arrays);
-        const Eigen::Map<const Vec<D>> vw(wall.v + w * D);
-        Eigen::Map<Vec<D>> viscous(wall.viscousVelocity + w * D);
-        if (sumW > 0) {
-            wall.p[w] = eos.floored((sumPW + g.dot(sumRhoRW)) / sumW);
-            wall.rho[w] = eos.density(wall.p[w]);
-            viscous = 2 * vw - sumVW / sumW;
-        } else {
-            wall.p[w] = eos.backgroundPressure;
-            wall.rho[w] = eos.rho0;
-            viscous = vw;
-        }
-    }
+    if (grid.anyPeriodic)
+        extrapolateWallPressureOf<D, Kernel, true>(grid, fluidStart, fluid, wallCells, wall, gravity, h, eos, image);
+    else
+        extrapolateWallPressureOf<D, Kernel, false>(grid, fluidStart, fluid, wallCells, wall, gravity, h, eos, image);
 }
 
 }  // namespace sph

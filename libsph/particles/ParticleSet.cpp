@@ -129,11 +129,13 @@ void ParticleSet::reorder(const std::vector<Label>& order) {
     if (order.size() != size_) fail("particle set '" + name_ + "': reorder needs one index per particle");
     for (auto& f : fields_) {
         const int c = f.components;
-        scratch_.resize(f.values.size());
+        if (scratch_.size() <= static_cast<std::size_t>(c)) scratch_.resize(static_cast<std::size_t>(c) + 1);
+        std::vector<Real>& scratch = scratch_[static_cast<std::size_t>(c)];
+        scratch.resize(f.values.size());
 #pragma omp parallel for schedule(static)
         for (std::size_t k = 0; k < size_; ++k)
-            for (int d = 0; d < c; ++d) scratch_[k * c + d] = f.values[order[k] * c + d];
-        f.values.swap(scratch_);
+            for (int d = 0; d < c; ++d) scratch[k * c + d] = f.values[order[k] * c + d];
+        f.values.swap(scratch);
     }
 }
 

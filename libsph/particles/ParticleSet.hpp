@@ -130,7 +130,10 @@ private:
     std::size_t size_ = 0;
     std::vector<Field> fields_;
     std::map<std::string, std::vector<Real>> attributes_;
-    std::vector<Real> scratch_;
+    //- reorder's buffers, one per component count: a field swaps its values with the buffer
+    //  of its own size, so that no step allocates (one shared buffer was regrown, and its
+    //  fresh pages zeroed, at every change from scalar to vector fields)
+    std::vector<std::vector<Real>> scratch_;
 };
 
 }  // namespace sph

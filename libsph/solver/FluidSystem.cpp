@@ -273,12 +273,16 @@ template <int D>
 void FluidSystem<D>::permuteLikeFluid(std::vector<Real>& f, int components) {
     const auto& order = fluidCells_.order();
     const std::size_t n = order.size();
-    permuteScratch_.resize(f.size());
+    // one buffer per component count, as ParticleSet::reorder's: no step allocates
+    if (permuteScratch_.size() <= static_cast<std::size_t>(components))
+        permuteScratch_.resize(static_cast<std::size_t>(components) + 1);
+    std::vector<Real>& scratch = permuteScratch_[static_cast<std::size_t>(components)];
+    scratch.resize(f.size());
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k)
         for (int d = 0; d < components; ++d)
-            permuteScratch_[k * components + d] = f[static_cast<std::size_t>(order[k]) * components + d];
-    f.swap(permuteScratch_);
+            scratch[k * components + d] = f[static_cast<std::size_t>(order[k]) * components + d];
+    f.swap(scratch);
 }
 
 template <int D>

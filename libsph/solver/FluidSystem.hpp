@@ -123,7 +123,8 @@ private:
     CellList<D> fluidCells_;
     std::vector<CellList<D>> solidCells_;
     NeighbourList<D> neighbours_;
-    std::vector<Real> soundSpeed_, permuteScratch_;
+    std::vector<Real> soundSpeed_;
+    std::vector<std::vector<Real>> permuteScratch_;  // permuteLikeFluid's, one per component count
     double time_ = 0;  // in double whatever Real is: a float clock would lose the step size
     long step_ = 0;
     mutable Real maxSpeed_ = 0;
