@@ -60,6 +60,7 @@ void extrapolateWallPressureOf(const CellGrid<D>& grid, const std::vector<Label>
                 if (row.size() < candidates + 8) row.resize(candidates + 8);
                 const std::size_t n = compactWithin<D, Periodic>(grid, ranges, xw, from.x, kernel.support2, -1, 1, 0,
                                                                  row.data(), 0, row.size());
+                if (n == 0) return;  // (most wall particles: no vector loop set up and reduced for nothing)
                 const Real *x = from.x, *v = from.v, *p = from.p, *rho = from.rho;
                 const std::int32_t* js = row.data();
                 Real sW = 0, sP = 0, r0 = 0, r1 = 0, r2 = 0, v0 = 0, v1 = 0, v2 = 0;

@@ -116,7 +116,7 @@ struct NeighbourList {
     //- The fluid rows are padded to whole vectors of pairs (the vectorised loops then have no
     //  scalar remainder): places [count, padded) hold the particle itself with a zero kernel
     //  gradient, whose terms vanish exactly; the padding stops at the capacity
-    static constexpr std::size_t lanes = 8;
+    static constexpr std::size_t lanes = 16;
     std::size_t padded(std::size_t count) const { return std::min((count + lanes - 1) / lanes * lanes, capacity); }
     //- Fill particle i's fluid row from place count to padded(count)
     void pad(std::size_t i, std::size_t count) {
@@ -287,7 +287,7 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
             list.pad(i, nfKept);
             typename NeighbourList<D>::Stored* fluidGradW = list.fluidGradW.data() + i * C * D;
             Real drho = 0;
-#pragma omp simd reduction(+ : drho)
+#pragma omp simd simdlen(16) reduction(+ : drho)
             for (std::size_t k = 0; k < nfPadded; ++k) {
                 const std::size_t j = static_cast<std::size_t>(fluidRow[k]);
                 Real r[D], r2 = 0;
@@ -325,6 +325,9 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
                 ns = compactWithin<D, Periodic>(grid, solidRanges[s], xi, w.x, kernel.support2, -1, 8,
                                                 static_cast<std::int32_t>(s), solidRow, from, C);
                 const std::size_t to = std::min(ns, C);
+                // most particles have no solid neighbours: skip the vector loop's set-up and
+                // reduction, which cost 10% of the pass when run empty
+                if (to <= from) continue;
                 const Real *wx = w.x, *wv = w.v, *wm = w.m, *wrho = w.rho;
 #pragma omp simd reduction(+ : drho)
                 for (std::size_t k = from; k < to; ++k) {
@@ -570,7 +573,7 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
                 period[d] = in.grid->length[d], inversePeriod[d] = in.grid->inverseLength[d];
             }
             Real a0 = 0, a1 = 0, a2 = 0;
-#pragma omp simd reduction(+ : a0, a1, a2, de)
+#pragma omp simd simdlen(16) reduction(+ : a0, a1, a2, de)
             for (std::size_t k = 0; k < nf; ++k) {
                 const std::size_t j = static_cast<std::size_t>(row[k]);
                 Real s = PressureGradient<PG>::factorOfInverse(pI, inverseRhoI, p[j], inverseRho[j]);
