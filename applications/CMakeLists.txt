@@ -10,6 +10,7 @@ sph_application(sphGenerate preProcessing/sphGenerate/sphGenerate.cpp)
 sph_application(sphDictionaryDoc utilities/sphDictionaryDoc/sphDictionaryDoc.cpp)
 sph_application(sphSolve solvers/sphSolve/sphSolve.cpp)
 sph_application(sphSlamLoads postProcessing/sphSlamLoads/sphSlamLoads.cpp)
+sph_application(sphStudy utilities/sphStudy/sphStudy.cpp)
 
 # Scripts, copied into the build's bin/ (the tests use them there) and installed beside the programs
 function(sph_script path)

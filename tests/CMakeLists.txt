@@ -59,6 +59,11 @@ add_test(NAME badInputCorpus
 add_test(NAME readOutputWithVtkPython
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/readWithVtk.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 
+# sphStudy on a coarse wedgeEntry: its runs' own figures, the settings applied, a stopped
+# run reported, resuming, and the refusals of bad study dictionaries
+add_test(NAME sphStudy
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphStudyTest.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+
 # The wedgeEntry tutorial's ParaView script, headless (skipped without ParaView)
 add_test(NAME paraviewSnapshot
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/paraviewSnapshot.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})

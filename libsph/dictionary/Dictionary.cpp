@@ -164,6 +164,16 @@ public:
             YAML::Node typeNode = value["type"];
             checkChoice(typeNode.Scalar(), spec["types"], typeNode, value, joinPath(path, "type"));
             checkDict(value, spec["types"][typeNode.Scalar()]["keys"], parent, path, {"type"});
+        } else if (type == "settings") {  // file.key[.key ...] -> any value (sphStudy's variants)
+            if (value.IsNull()) value = YAML::Node(YAML::NodeType::Map);
+            if (!value.IsMap()) bad("a dictionary of settings such as {sphSchemes.kernel: cubicSpline}");
+            for (const auto& kv : value) {
+                const std::string key = kv.first.as<std::string>();
+                if (key.find('.') == std::string::npos || key.front() == '.' || key.back() == '.' ||
+                    key.find("..") != std::string::npos)
+                    fail(locate(file_, kv.first, value, joinPath(path, key)) +
+                         ": expected a dictionary file and key path such as sphSchemes.kernel or controlDict.CFL");
+            }
         } else if (type == "list") {
             if (!value.IsSequence()) bad("a list");
             for (std::size_t i = 0; i < value.size(); ++i) {
@@ -376,6 +386,12 @@ template Vec<2> Dictionary::vector<2>(const std::string&) const;
 template Vec<3> Dictionary::vector<3>(const std::string&) const;
 
 Dictionary Dictionary::subDict(const std::string& key) const { return Dictionary(source_, entry(key), keyPath(key)); }
+
+std::vector<std::pair<std::string, YAML::Node>> Dictionary::settings(const std::string& key) const {
+    std::vector<std::pair<std::string, YAML::Node>> r;
+    for (const auto& kv : entry(key)) r.emplace_back(kv.first.as<std::string>(), kv.second);
+    return r;
+}
 
 std::vector<Dictionary> Dictionary::list(const std::string& key) const {
     const YAML::Node n = entry(key);

@@ -16,7 +16,7 @@
 //     keys:        map key -> spec
 //     definitions: named specs, used as {ref: name}
 //     spec keys: type (scalar | integer | word | bool | vector | vectorList | scalarList | scalarOrList | scalarOrNone | wordList | dict |
-//                list | select),
+//                list | select | settings: file.key paths to any value),
 //                doc, unit, default, required, optional, range ("(0, inf)", "[0, 90)"),
 //                choices (word), keys (dict), element (list), types (select: map of
 //                type name -> {doc, keys}; the value's `type` key picks one).
@@ -67,6 +67,8 @@ public:
     std::vector<Vec<D>> vectorList(const std::string& key) const;
     Dictionary subDict(const std::string& key) const;
     std::vector<Dictionary> list(const std::string& key) const;
+    //- A settings key's entries: each key path ("sphSchemes.kernel") with its value
+    std::vector<std::pair<std::string, YAML::Node>> settings(const std::string& key) const;
 
     //- "file:line: 'path.key'" for messages
     std::string where(const std::string& key = "") const;

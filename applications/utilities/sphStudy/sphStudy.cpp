@@ -1,0 +1,109 @@
+// Description
+//     sphStudy: speed against accuracy for a case. Runs every variant of system/studyDict at
+//     every spacing, each in a copy of the case under the study folder, one at a time, and
+//     writes <folder>/study.csv (wall time, particle-steps/s, peak memory, steps, blow-ups,
+//     the scores against their references) and the charts. A run whose record exists is
+//     not run again: an interrupted study resumes where it stopped.
+
+#include "case/Application.hpp"
+#include "core/Error.hpp"
+#include "dictionary/Dictionary.hpp"
+#include "study/Study.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+int main(int argc, char** argv) {
+    sph::ArgList args("sphStudy",
+                      "Runs a study of the case: every variant of system/studyDict (a set of dictionary keys\n"
+                      "and values) at every spacing, in copies under the study folder, one run at a time;\n"
+                      "writes <folder>/study.csv and a chart per score (error against wall time, with the\n"
+                      "Pareto front, and against the spacing). Finished runs are kept and not run again.",
+                      {{"dict", "FILE", "the study dictionary (default: system/studyDict)"},
+                       {"dryRun", "", "check the study and every run's settings, print the plan, and exit"},
+                       {"listKeys", "", "print the keys of system/studyDict, and exit"}});
+    return sph::runApplication(args, argc, argv, [&](const sph::ArgList& a) {
+        if (a.found("listKeys")) {
+            std::cout << sph::documentSchema("studyDict");
+            return;
+        }
+        fs::path root = fs::absolute(a.casePath()).lexically_normal();
+        if (root.filename().empty()) root = root.parent_path();  // ("case/" and "." name the folder)
+        const fs::path dictFile = a.found("dict") ? fs::absolute(a.value("dict")) : root / "system" / "studyDict";
+        const sph::StudyPlan plan = sph::readStudyPlan(root, dictFile);
+        const std::string dictName = dictFile.string();
+
+        // what a run copy is made with: the run's settings, and sphSlamLoads without its plots
+        auto copySettings = [&](const sph::StudyRunSpec& run) {
+            std::vector<sph::StudySetting> settings = run.settings;
+            if (plan.slamLoads) settings.push_back({"slamLoadsDict.plots", YAML::Node(false)});
+            return settings;
+        };
+        // every run's settings checked before the first run is made
+        const fs::path check = fs::temp_directory_path() / ("sphStudy-check-" + std::to_string(getpid()));
+        try {
+            for (const sph::StudyRunSpec& run : plan.runs) {
+                fs::remove_all(check);
+                sph::makeRunCase(root, plan.folder, check, copySettings(run), dictName);
+            }
+        } catch (...) {
+            fs::remove_all(check);
+            throw;
+        }
+        fs::remove_all(check);
+        std::printf("sphStudy: %zu runs of %s in %s\n", plan.runs.size(), root.string().c_str(),
+                    plan.folder.string().c_str());
+        if (a.found("dryRun")) {
+            for (const sph::StudyRunSpec& run : plan.runs)
+                std::printf("  %-32s %s%s\n", run.name.c_str(), sph::describeSettings(run.settings).c_str(),
+                            run.isDefault ? "  (default)" : "");
+            return;
+        }
+
+        std::vector<sph::StudyResult> results(plan.runs.size());
+        for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+            const sph::StudyRunSpec& run = plan.runs[k];
+            const fs::path runCase = plan.folder / run.name;
+            sph::StudyResult& r = results[k];
+            const bool kept = sph::readStudyResult(runCase, run, r);
+            if (!kept) {
+                if (fs::exists(runCase)) {
+                    // an interrupted run of this study (its marker): made again from the start
+                    if (!fs::exists(runCase / ".sphStudyRun"))
+                        sph::fail(runCase.string() + " exists and is not a run of this study: move it away");
+                    fs::remove_all(runCase);
+                }
+                fs::create_directories(runCase);
+                std::ofstream(runCase / ".sphStudyRun")
+                    << "a run of sphStudy, made again when it has no studyResult.yaml\n";
+                sph::makeRunCase(root, plan.folder, runCase, copySettings(run), dictName);
+                std::printf("run %zu/%zu %s: %s\n", k + 1, plan.runs.size(), run.name.c_str(),
+                            sph::describeSettings(run.settings).c_str());
+                std::fflush(stdout);
+                r = sph::runStudyCase(plan, runCase);
+                sph::writeStudyResult(runCase, run, r);
+            }
+            std::string scores;
+            for (const sph::StudyScore& s : plan.scores)
+                if (r.scores.count(s.name)) {
+                    char text[128];
+                    std::snprintf(text, sizeof text, ", %s %.5g (%+.2f%%)", s.name.c_str(), r.scores.at(s.name),
+                                  100 * (r.scores.at(s.name) / r.references.at(s.name) - 1));
+                    scores += text;
+                }
+            std::printf("run %zu/%zu %s: %s%s in %.1f s, %.3g particle-steps/s, %.0f MB%s%s\n", k + 1, plan.runs.size(),
+                        run.name.c_str(), r.status.c_str(), kept ? " (kept from before)" : "", r.wallTime,
+                        r.particleStepsPerSecond, r.peakMemoryMB, scores.c_str(),
+                        r.status == "failed" ? (": " + r.message).c_str() : "");
+            std::fflush(stdout);
+        }
+        sph::writeStudyTable(plan, results, plan.folder / "study.csv");
+        std::printf("Wrote %s\n", (plan.folder / "study.csv").string().c_str());
+    });
+}

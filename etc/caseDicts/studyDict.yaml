@@ -1,0 +1,109 @@
+description: >-
+  system/studyDict: a study of the case for sphStudy. Every variant (a set of dictionary keys
+  and values) runs at every spacing in a copy of the case under the study folder; each run's
+  wall time, particle-steps per second, peak memory, steps, blow-up and scores are written to
+  <folder>/study.csv, and the charts (each score's error against wall time with the Pareto
+  front, and against the spacing with the fitted order) to <folder>/<score>.png.
+keys:
+  folder:
+    type: word
+    default: study
+    doc: the folder of the runs, relative to the case; each run in <folder>/<variant>-dx<dx>/
+  spacings:
+    type: scalarList
+    unit: m
+    optional: true
+    doc: >-
+      the particle spacings every variant runs at (set as sphGenerateDict's dx) (absent - the
+      case's own spacing only)
+  variants:
+    type: list
+    required: true
+    doc: >-
+      the variants; the one named default, or else the first, is the case as it stands
+      and is marked on the charts
+    element:
+      type: dict
+      keys:
+        name:
+          type: word
+          required: true
+          doc: the variant's name (letters, digits, '.', '_' and '-'; the run folders are named after it)
+        set:
+          type: settings
+          default: {}
+          doc: >-
+            the keys this variant changes, each a dictionary file and key path with its value,
+            e.g. "sphSchemes.kernel: cubicSpline", "controlDict.CFL: 0.4", "sphSchemes.shifting:
+            {type: fickian, coefficient: 1}"; the file is looked for in system/ then constant/,
+            and the changed file must pass its own schema
+  scores:
+    type: list
+    required: true
+    doc: the quantities scored in each run, each against its reference value
+    element:
+      type: select
+      types:
+        slamLoads:
+          doc: >-
+            a figure of sphSlamLoads' summary (postProcessing/sphSlamLoads/<body>/summary.csv)
+            against one of its references; sphSlamLoads is run after sphSolve (its plots off)
+          keys:
+            name:
+              type: word
+              required: true
+              doc: the score's name in the CSV and the chart's file name
+            quantity:
+              type: word
+              required: true
+              doc: the summary's quantity, e.g. "C_F (window mean)"
+            reference:
+              type: word
+              required: true
+              doc: the summary's reference, e.g. "Zhao & Faltinsen 1993"
+            referenceValue:
+              type: scalar
+              optional: true
+              doc: the reference value (absent - the summary's own)
+        table:
+          doc: >-
+            a value in a CSV table a run writes (a function object's, or one its postProcess
+            commands write), against a reference value
+          keys:
+            name:
+              type: word
+              required: true
+              doc: the score's name in the CSV and the chart's file name
+            file:
+              type: word
+              required: true
+              doc: the table, relative to the run's case folder, e.g. surgeFront.csv
+            column:
+              type: word
+              required: true
+              doc: the column's name in the table's header
+            at:
+              type: scalar
+              optional: true
+              doc: >-
+                the value of the first column at which the column is read, interpolated
+                linearly (absent - the last row)
+            referenceValue:
+              type: scalar
+              required: true
+              doc: the reference value
+  postProcess:
+    type: wordList
+    default: []
+    doc: >-
+      shell commands run in each run's case folder after sphSolve (and sphSlamLoads), e.g.
+      "/usr/bin/python3 surgeFront.py . --no-plot"; a failing one fails the run
+  threads:
+    type: integer
+    range: "[0, inf)"
+    default: 0
+    doc: OpenMP threads of each run (0 - all; the runs are made one at a time)
+  plots:
+    type: bool
+    default: true
+    doc: draw the charts (with Debian's /usr/bin/python3 and matplotlib)

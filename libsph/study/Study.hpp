@@ -1,0 +1,81 @@
+#pragma once
+// Description
+//     sphStudy's parts: the plan read from system/studyDict (variants x spacings, scores),
+//     the run copies (a case's inputs with a variant's settings applied, each changed file
+//     checked against its own schema), and the runs themselves (sphGenerate, sphSolve, then
+//     sphSlamLoads and the postProcess commands), whose figures are kept in each run folder
+//     (studyResult.yaml) so that a finished run is not run again.
+
+#include "core/Types.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+struct StudySetting {
+    std::string path;  // file.key[.key ...], e.g. sphSchemes.kernel
+    YAML::Node value;
+};
+
+struct StudyScore {
+    std::string name, type;  // type: slamLoads or table
+    std::string quantity, reference;  // slamLoads: the summary's row
+    std::string file, column;  // table
+    bool hasAt = false, hasReferenceValue = false;
+    Real at = 0, referenceValue = 0;
+};
+
+struct StudyRunSpec {
+    std::string name, variant;  // name: the run folder's, <variant>-dx<dx> (or the variant's)
+    Real dx = 0;  // 0: the case's own
+    bool isDefault = false;
+    std::vector<StudySetting> settings;  // the variant's, then sphGenerateDict.dx
+};
+
+struct StudyPlan {
+    std::filesystem::path caseRoot, folder;
+    std::vector<StudyRunSpec> runs;
+    std::vector<StudyScore> scores;
+    std::vector<std::string> postProcess;
+    long threads = 0;
+    bool slamLoads = false;  // a score reads sphSlamLoads' summary
+    bool plots = true;
+};
+
+//- What one run gave; status: finished or failed (blew up or stopped, with message)
+struct StudyResult {
+    std::string status, message;
+    Real wallTime = 0, particleStepsPerSecond = 0, peakMemoryMB = 0, endTime = 0;
+    long steps = 0;
+    std::map<std::string, Real> scores, references;
+};
+
+//- Read system/studyDict of the case (or the file given) into the plan
+StudyPlan readStudyPlan(const std::filesystem::path& caseRoot, const std::filesystem::path& studyDict);
+
+//- A settings list as one line of text (what a run folder's result was made with)
+std::string describeSettings(const std::vector<StudySetting>& settings);
+
+//- Copy the case's inputs into dest (system/, constant/, other files and folders; no time
+//  folders, postProcessing/, .pvd series, logs or the study folder) and apply the settings,
+//  each changed file checked against its schema; what studyDict says is where(what) for errors
+void makeRunCase(const std::filesystem::path& caseRoot, const std::filesystem::path& studyFolder,
+                 const std::filesystem::path& dest, const std::vector<StudySetting>& settings,
+                 const std::string& studyDictName);
+
+//- Run the applications in a prepared run case; never throws for a failed run (the result says)
+StudyResult runStudyCase(const StudyPlan& plan, const std::filesystem::path& runCase);
+
+//- Result files: written at the end of a run (atomically), read to resume
+void writeStudyResult(const std::filesystem::path& runCase, const StudyRunSpec& run, const StudyResult& result);
+bool readStudyResult(const std::filesystem::path& runCase, const StudyRunSpec& run, StudyResult& result);
+
+//- The study table, one row per run, and its charts (etc/postProcessing/plotStudy.py)
+void writeStudyTable(const StudyPlan& plan, const std::vector<StudyResult>& results, const std::filesystem::path& file);
+
+}  // namespace sph
