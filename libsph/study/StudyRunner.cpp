@@ -38,6 +38,9 @@ fs::path binDir() {
 
 //- Run a shell command in folder with its output into log; wait4 gives its peak memory
 Command run(const std::string& command, const fs::path& folder, const fs::path& log, long threads) {
+    // what the child needs is made before the fork (setenv aside, it calls only async-signal-safe functions)
+    const std::string path = binDir().string() + ":" + (std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin");
+    const std::string threadCount = std::to_string(threads);
     const auto start = std::chrono::steady_clock::now();
     const pid_t pid = fork();
     if (pid < 0) fail("cannot start '" + command + "' (fork failed)");
@@ -48,10 +51,8 @@ Command run(const std::string& command, const fs::path& folder, const fs::path& 
         dup2(fd, 1);
         dup2(fd, 2);
         close(fd);
-        const std::string path =
-            binDir().string() + ":" + (std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin");
         setenv("PATH", path.c_str(), 1);
-        if (threads > 0) setenv("OMP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+        if (threads > 0) setenv("OMP_NUM_THREADS", threadCount.c_str(), 1);
         execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
         _exit(127);
     }
