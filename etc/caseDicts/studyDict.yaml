@@ -20,8 +20,8 @@ keys:
     type: list
     required: true
     doc: >-
-      the variants; the one named default, or else the first, is the case as it stands
-      and is marked on the charts
+      the variants; the one named default, or else the first, is marked on the charts as
+      the case's default (give it no settings to mean the case as it stands)
     element:
       type: dict
       keys:

@@ -81,8 +81,12 @@ StudyPlan readStudyPlan(const fs::path& caseRoot, const fs::path& studyDict) {
     if (dict.has("spacings")) {
         spacings = dict.scalarList("spacings");
         if (spacings.empty()) dict.error("spacings", "expected at least one spacing (or leave the key out)");
-        for (Real dx : spacings)
-            if (!(dx > 0)) dict.error("spacings", "expected spacings > 0 m, found " + spacingName(dx));
+        for (std::size_t k = 0; k < spacings.size(); ++k) {
+            if (!(spacings[k] > 0))
+                dict.error("spacings", "expected spacings > 0 m, found " + spacingName(spacings[k]));
+            for (std::size_t l = 0; l < k; ++l)
+                if (spacings[l] == spacings[k]) dict.error("spacings", spacingName(spacings[k]) + " m is given twice");
+        }
     }
     const std::vector<Dictionary> variants = dict.list("variants");
     if (variants.empty()) dict.error("variants", "expected at least one variant");

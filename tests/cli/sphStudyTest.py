@@ -115,6 +115,11 @@ for bad, expected in [
     r = sphStudy()
     report(failures, f"'{bad}' refused: {r.stderr.strip()}", r.returncode != 0 and all(e in r.stderr for e in expected)
            and not os.path.exists(os.path.join(c.root, "study")))
+c.write("system/studyDict", "spacings: [0.01, 0.01]\nvariants: [{name: default}]\nscores: [{type: table, name: x, "
+        "file: a.csv, column: y, referenceValue: 1}]\n")
+r = sphStudy()
+report(failures, f"a spacing given twice refused: {r.stderr.strip()}",
+       r.returncode != 0 and "given twice" in r.stderr and not os.path.exists(os.path.join(c.root, "study")))
 c.write("system/studyDict", "variants: [{name: default}]\nscores: [{type: table, name: x, file: a.csv, column: y}]\n")
 r = sphStudy()
 report(failures, f"a table score without referenceValue refused: {r.stderr.strip()}",
