@@ -122,6 +122,7 @@ void readScore(const StudyScore& score, const fs::path& runCase, Real& value, Re
     std::string line;
     std::vector<std::string> header;
     std::vector<std::vector<Real>> rows;
+    std::vector<std::vector<std::string>> cells;  // (to refuse a text cell where a number is read)
     while (std::getline(in, line)) {
         if (line.empty() || line[0] == '#') continue;
         if (header.empty()) {
@@ -130,6 +131,7 @@ void readScore(const StudyScore& score, const fs::path& runCase, Real& value, Re
         }
         std::vector<Real> row;
         for (const auto& f : splitComma(line)) row.push_back(std::strtod(f.c_str(), nullptr));
+        cells.push_back(splitComma(line));
         rows.push_back(row);
     }
     std::size_t column = header.size();
@@ -138,6 +140,15 @@ void readScore(const StudyScore& score, const fs::path& runCase, Real& value, Re
     if (column == header.size())
         fail("score '" + score.name + "': " + file.string() + " has no column '" + score.column + "'");
     if (rows.empty()) fail("score '" + score.name + "': " + file.string() + " has no rows");
+    for (std::size_t k = 0; k < cells.size(); ++k)
+        for (std::size_t c : {score.hasAt ? std::size_t(0) : column, column}) {
+            const std::string& f = c < cells[k].size() ? cells[k][c] : std::string();
+            char* end = nullptr;
+            std::strtod(f.c_str(), &end);
+            if (end == f.c_str())  // (a text cell read as 0 would score silently)
+                fail("score '" + score.name + "': " + file.string() + " row " + std::to_string(k + 1) + " has '" + f +
+                     "' in column '" + header[c] + "', not a number");
+        }
     reference = score.referenceValue;
     if (!score.hasAt) {
         value = rows.back().at(column);
