@@ -64,6 +64,11 @@ add_test(NAME readOutputWithVtkPython
 add_test(NAME sphStudy
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphStudyTest.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 
+# Known failures reproduced by sphStudy stability maps (the predictor-corrector's Courant
+# limit on the dam break, the wedge without shifting, a step far too long), the defaults surviving
+add_test(NAME knownFailures
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/knownFailures.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+
 # The wedgeEntry tutorial's ParaView script, headless (skipped without ParaView)
 add_test(NAME paraviewSnapshot
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/paraviewSnapshot.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})

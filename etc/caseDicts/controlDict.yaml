@@ -34,9 +34,9 @@ keys:
     doc: significant digits of time folder names
   CFL:
     type: scalar
-    range: "(0, 1]"
+    range: "(0, 2]"
     default: 0.6
-    doc: "acoustic Courant number: dt <= CFL h / (c0 + |v|max). Checked at 0.25-0.6: the dam-break front is unchanged to 0.02% and the still tank to 0.01%; lower it if a violent impact blows up"
+    doc: "acoustic Courant number: dt <= CFL h / (c0 + |v|max). Checked at 0.25-0.6: the dam-break front is unchanged to 0.02% and the still tank to 0.01%; lower it if a violent impact blows up. Where each integrator stops being stable: the stability maps of etc/doc/performance.md (sphStudy)"
   fixedDeltaT:
     type: scalar
     unit: s

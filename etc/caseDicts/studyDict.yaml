@@ -3,7 +3,8 @@ description: >-
   and values) runs at every spacing in a copy of the case under the study folder; each run's
   wall time, particle-steps per second, peak memory, steps, blow-up and scores are written to
   <folder>/study.csv, and the charts (each score's error against wall time with the Pareto
-  front, and against the spacing with the fitted order) to <folder>/<score>.png.
+  front, and against the spacing with the fitted order) to <folder>/<score>.png. With a
+  stability block the study is a stability map instead (stability below).
 keys:
   folder:
     type: word
@@ -37,10 +38,49 @@ keys:
             e.g. "sphSchemes.kernel: cubicSpline", "controlDict.CFL: 0.4", "sphSchemes.shifting:
             {type: fickian, coefficient: 1}"; the file is looked for in system/ then constant/,
             and the changed file must pass its own schema
+  set:
+    type: settings
+    default: {}
+    doc: >-
+      keys every run changes, before its variant's own (e.g. "controlDict.endTime: 0.3" to
+      shorten the runs of a stability map); the same form as a variant's set
+  stability:
+    type: dict
+    optional: true
+    doc: >-
+      a stability map instead of a plain study: every variant at every spacing runs along
+      the values of one setting, in the order given (from the mildest to the harshest),
+      until a run is unstable: sphSolve stops (a blow-up, a violated limit, a particle out
+      of the domain) or, with maxChangePercent, a score moves away from its value at the first; the values beyond
+      the first unstable run are not run. study.csv gets the setting's value and a stable
+      column, and <folder>/stability.png draws the stable range of each variant
+    keys:
+      parameter:
+        type: word
+        required: true
+        doc: >-
+          the setting changed, a dictionary file and key path as in a variant's set, e.g.
+          controlDict.CFL (raised), fluidProperties.c0 (lowered) or sphGenerateDict.dx
+          (coarsened; then no spacings)
+      values:
+        type: scalarList
+        required: true
+        doc: the values tried, in order; a run at each until the first unstable one
+      maxChangePercent:
+        type: scalar
+        range: "(0, inf)"
+        optional: true
+        doc: >-
+          a finished run whose score differs by more than this many percent from the same
+          variant's (and spacing's) run at the first value is unstable too: the noise of a
+          step too long shows in the loads before it blows up (absent - only a run that
+          sphSolve stops)
   scores:
     type: list
-    required: true
-    doc: the quantities scored in each run, each against its reference value
+    optional: true
+    doc: >-
+      the quantities scored in each run, each against its reference value (at least one;
+      a stability map may have none)
     element:
       type: select
       types:

@@ -6,7 +6,9 @@ Writes <score>.png beside the table for each score: the error against the wall t
 point per finished run (a failed run marked at the bottom of the chart), the Pareto front
 (the runs no other run beats in both) drawn and the case's default marked; where the study
 has two spacings or more, a second panel: the error against the spacing per variant, with
-the order p of a fit |error| = C dx^p over its spacings.
+the order p of a fit |error| = C dx^p over its spacings. A stability map's table (its
+stable column) also gets stability.png: per variant and spacing, the values run, stable or
+not (with the time a run stopped), and the stable range drawn as a bar.
 """
 import csv
 import math
@@ -51,9 +53,10 @@ with open(table) as f:
 names = [c[: -len("_error_percent")] for c in rows[0].keys() if c.endswith("_error_percent")] if rows else []
 spacings = sorted({number(r["dx"]) for r in rows})
 variants = list(dict.fromkeys(r["variant"] for r in rows))
+folder = os.path.dirname(os.path.abspath(table))
 for score in names:
     finished = [r for r in rows if r["status"] == "finished" and math.isfinite(number(r[score + "_error_percent"]))]
-    failed = [r for r in rows if r not in finished]
+    failed = [r for r in rows if r not in finished and r["status"] != "skipped" and number(r["wallTime_s"]) > 0]
     panels = 2 if len(spacings) > 1 else 1
     fig, axes = plt.subplots(1, panels, figsize=(6.5 * panels, 5), squeeze=False)
     ax = axes[0][0]
@@ -69,7 +72,7 @@ for score in names:
     low = min([max(e, 1e-3) for _, e in points], default=1e-3)
     for r in failed:
         ax.plot(number(r["wallTime_s"]), low / 2, "x", color="k")
-        ax.annotate(r["run"] + " (failed)", (number(r["wallTime_s"]), low / 2), fontsize=7, xytext=(4, 3),
+        ax.annotate(r["run"] + f" ({r['status']})", (number(r["wallTime_s"]), low / 2), fontsize=7, xytext=(4, 3),
                     textcoords="offset points")
     ax.set_xscale("log")
     ax.set_yscale("log")
@@ -99,5 +102,39 @@ for score in names:
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(os.path.join(os.path.dirname(os.path.abspath(table)), score + ".png"), dpi=110)
+    fig.savefig(os.path.join(folder, score + ".png"), dpi=110)
+    plt.close(fig)
+
+if rows and "stable" in rows[0]:
+    ladders = list(dict.fromkeys(r["run"][: r["run"].rfind("-")] for r in rows))
+    parameter = rows[0]["stability_parameter"]
+    fig, ax = plt.subplots(figsize=(8, 0.55 * len(ladders) + 1.8))
+    for y, ladder in enumerate(ladders):
+        mine = [r for r in rows if r["run"][: r["run"].rfind("-")] == ladder]
+        stable = [number(r["stability_value"]) for r in mine if r["stable"] == "1"]
+        if stable:
+            ax.plot([number(mine[0]["stability_value"]), stable[-1]], [y, y], "-", color="C2", lw=8, alpha=0.35,
+                    solid_capstyle="butt")
+        for r in mine:
+            v = number(r["stability_value"])
+            if r["stable"] == "1":
+                ax.plot(v, y, "o", color="C2")
+            elif r["stable"] == "0":
+                ax.plot(v, y, "x", color="C3", ms=9, mew=2)
+                stop = ("stopped at t = " + r["endTime_s"] + " s") if r["status"] == "failed" else "scores moved"
+                ax.annotate(stop, (v, y), fontsize=7, xytext=(5, 5), textcoords="offset points", color="C3")
+            elif r["status"] == "error":
+                ax.plot(v, y, "s", color="0.4", mfc="none")
+                ax.annotate("error", (v, y), fontsize=7, xytext=(5, 5), textcoords="offset points")
+            else:
+                ax.plot(v, y, ".", color="0.6")
+    ax.set_yticks(range(len(ladders)))
+    ax.set_yticklabels(ladders, fontsize=8)
+    ax.set_ylim(len(ladders) - 0.5, -0.5)
+    ax.set_xlabel(parameter + " (in the order run)")
+    ax.set_title(f"stability map: {parameter}\n(green: stable, red x: the first unstable run, grey: not run, "
+                 "square: an error)", fontsize=9)
+    ax.grid(True, axis="x", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "stability.png"), dpi=110)
     plt.close(fig)

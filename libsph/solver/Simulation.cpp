@@ -104,7 +104,10 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
                                              *this, {scheme_.arkodeRelativeTolerance, sys_.dx(), eos_.c0, eos_.rho0});
     bodies_.startRecords(c, sys_, loads());
     functions_ = makeFunctionObjects<D>(c, sys_.startName(), *this);
-    if (log) printHeader(sys_.startName());
+    if (log) {
+        printHeader(sys_.startName());
+        reportScene();
+    }
 }
 
 template <int D>

@@ -155,6 +155,8 @@ private:
     //  symmetry planes, with r from the image and mask its planes (SymmetryPlaneBoundary)
     template <class F>
     void forFluidNear(const Vec<D>& x, F&& f) const;
+    //- What the scene needs: the start-up report (SceneReport.cpp)
+    void reportScene() const;
     //- Warn when a pressure wave from a moving body can come back from a wall before endTime
     void warnOfReflections(const std::array<bool, D>& periodic, bool log) const;
     void moveBodies(Real dt) override { bodies_.move(sys_, dt); }

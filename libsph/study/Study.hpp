@@ -34,7 +34,17 @@ struct StudyRunSpec {
     std::string name, variant;  // name: the run folder's, <variant>-dx<dx> (or the variant's)
     Real dx = 0;  // 0: the case's own
     bool isDefault = false;
-    std::vector<StudySetting> settings;  // the variant's, then sphGenerateDict.dx
+    std::vector<StudySetting> settings;  // the study's, the variant's, sphGenerateDict.dx, the stability value
+    std::string ladder;  // stability map: the variant and spacing whose values this run climbs
+    Real stabilityValue = 0;
+};
+
+//- A stability map: one setting taken along its values until a run is unstable
+struct StudyStability {
+    std::string parameter;  // file.key, e.g. controlDict.CFL
+    std::vector<Real> values;
+    bool hasMaxChange = false;
+    Real maxChangePercent = 0;  // a score's change from the ladder's first run that is unstable
 };
 
 struct StudyPlan {
@@ -42,12 +52,17 @@ struct StudyPlan {
     std::vector<StudyRunSpec> runs;
     std::vector<StudyScore> scores;
     std::vector<std::string> postProcess;
+    bool hasStability = false;
+    StudyStability stability;
     long threads = 0;
     bool slamLoads = false;  // a score reads sphSlamLoads' summary
     bool plots = true;
 };
 
-//- What one run gave; status: finished or failed (blew up or stopped, with message)
+//- What one run gave; status: finished, failed (sphSolve stopped: a blow-up, a violated
+//  limit; with its message), error (sphGenerate, sphSlamLoads, a postProcess command or a
+//  score failed: not a verdict on stability) or, in a stability map, skipped (beyond the
+//  first unstable value, or after an error)
 struct StudyResult {
     std::string status, message;
     Real wallTime = 0, particleStepsPerSecond = 0, peakMemoryMB = 0, endTime = 0;
@@ -57,6 +72,10 @@ struct StudyResult {
 
 //- Read system/studyDict of the case (or the file given) into the plan
 StudyPlan readStudyPlan(const std::filesystem::path& caseRoot, const std::filesystem::path& studyDict);
+
+//- In a stability map: whether a run is stable (finished, its scores within maxChangePercent
+//  of those of its ladder's first run, first), and why not
+bool isStable(const StudyPlan& plan, const StudyResult& result, const StudyResult& first, std::string* why = nullptr);
 
 //- A settings list as one line of text (what a run folder's result was made with)
 std::string describeSettings(const std::vector<StudySetting>& settings);

@@ -4,6 +4,7 @@
 #include "core/EtcFiles.hpp"
 #include "dictionary/Dictionary.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -100,17 +101,52 @@ StudyPlan readStudyPlan(const fs::path& caseRoot, const fs::path& studyDict) {
             if (variants[u].word("name") == name) variants[v].error("name", "a second variant named '" + name + "'");
         if (name == "default") defaultIndex = v;
     }
-    for (std::size_t v = 0; v < variants.size(); ++v) {
-        const Dictionary& variant = variants[v];
+    // the settings every run makes, checked as a variant's are
+    auto readSettings = [&](const Dictionary& d) {
         std::vector<StudySetting> settings;
-        for (const auto& [path, value] : variant.settings("set")) {
+        for (const auto& [path, value] : d.settings("set")) {
             const std::string file = path.substr(0, path.find('.'));
             if (settingFile(caseRoot, file).empty())
-                variant.error("set", "'" + path + "': the case has no system/" + file + " or constant/" + file);
+                d.error("set", "'" + path + "': the case has no system/" + file + " or constant/" + file);
             if (spacings.size() && path == "sphGenerateDict.dx")
-                variant.error("set", "'" + path + "' is given by spacings: set one or the other");
+                d.error("set", "'" + path + "' is given by spacings: set one or the other");
             settings.push_back({path, value});
         }
+        return settings;
+    };
+    const std::vector<StudySetting> common = readSettings(dict);
+    if (dict.has("stability")) {
+        const Dictionary s = dict.subDict("stability");
+        plan.hasStability = true;
+        StudyStability& st = plan.stability;
+        st.parameter = s.word("parameter");
+        const std::string file = st.parameter.substr(0, st.parameter.find('.'));
+        if (st.parameter.find('.') == std::string::npos || st.parameter.back() == '.')
+            s.error("parameter", "expected a dictionary file and key path, e.g. controlDict.CFL");
+        if (settingFile(caseRoot, file).empty())
+            s.error("parameter", "the case has no system/" + file + " or constant/" + file);
+        if (spacings.size() && st.parameter == "sphGenerateDict.dx")
+            s.error("parameter", "the spacing is given by spacings: map it or list spacings, not both");
+        st.values = s.scalarList("values");
+        if (st.values.empty()) s.error("values", "expected at least one value");
+        for (std::size_t k = 0; k < st.values.size(); ++k)
+            for (std::size_t l = 0; l < k; ++l)
+                if (st.values[l] == st.values[k]) s.error("values", spacingName(st.values[k]) + " is given twice");
+        if (s.has("maxChangePercent")) st.hasMaxChange = true, st.maxChangePercent = s.scalar("maxChangePercent");
+        auto clash = [&](const std::vector<StudySetting>& settings, const Dictionary& where) {
+            for (const StudySetting& setting : settings)
+                if (setting.path == st.parameter)
+                    where.error("set", "'" + setting.path + "' is the stability map's parameter: leave it out here");
+        };
+        clash(common, dict);
+        for (const Dictionary& variant : variants) clash(readSettings(variant), variant);
+    }
+    // the name of the mapped setting in run folders: its last key (dx for the spacing)
+    const std::string mapped = plan.stability.parameter.substr(plan.stability.parameter.rfind('.') + 1);
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+        const Dictionary& variant = variants[v];
+        std::vector<StudySetting> settings = common;
+        for (const StudySetting& s : readSettings(variant)) settings.push_back(s);
         const std::vector<Real> dxs = spacings.empty() ? std::vector<Real>{0} : spacings;
         for (Real dx : dxs) {
             StudyRunSpec run;
@@ -120,12 +156,25 @@ StudyPlan readStudyPlan(const fs::path& caseRoot, const fs::path& studyDict) {
             run.name = run.variant + (dx > 0 ? "-dx" + spacingName(dx) : "");
             run.settings = settings;
             if (dx > 0) run.settings.push_back({"sphGenerateDict.dx", YAML::Load(spacingName(dx))});
-            plan.runs.push_back(run);
+            if (!plan.hasStability) {
+                plan.runs.push_back(run);
+                continue;
+            }
+            run.ladder = run.name;
+            for (Real value : plan.stability.values) {
+                StudyRunSpec step = run;
+                step.stabilityValue = value;
+                step.name = run.name + "-" + mapped + spacingName(value);
+                step.settings.push_back({plan.stability.parameter, YAML::Load(spacingName(value))});
+                if (plan.stability.parameter == "sphGenerateDict.dx") step.dx = value;
+                plan.runs.push_back(step);
+            }
         }
     }
 
-    const std::vector<Dictionary> scores = dict.list("scores");
-    if (scores.empty()) dict.error("scores", "expected at least one score");
+    const std::vector<Dictionary> scores = dict.has("scores") ? dict.list("scores") : std::vector<Dictionary>{};
+    if (scores.empty() && !plan.hasStability)
+        dict.error("scores", "expected at least one score (a stability map may have none)");
     for (const Dictionary& s : scores) {
         StudyScore score;
         score.name = s.word("name");
@@ -153,7 +202,33 @@ StudyPlan readStudyPlan(const fs::path& caseRoot, const fs::path& studyDict) {
         }
         plan.scores.push_back(score);
     }
+    if (plan.stability.hasMaxChange && plan.scores.empty())
+        dict.subDict("stability").error("maxChangePercent", "a limit on the scores' changes needs scores");
     return plan;
+}
+
+bool isStable(const StudyPlan& plan, const StudyResult& r, const StudyResult& first, std::string* why) {
+    if (r.status != "finished") {
+        if (why) *why = r.message;
+        return false;
+    }
+    if (!plan.stability.hasMaxChange) return true;
+    for (const StudyScore& score : plan.scores) {
+        const auto value = r.scores.find(score.name), from = first.scores.find(score.name);
+        if (value == r.scores.end() || from == first.scores.end()) continue;
+        const Real change = 100 * (value->second / from->second - 1);
+        if (!(std::abs(change) <= plan.stability.maxChangePercent)) {
+            if (why) {
+                char text[200];
+                std::snprintf(
+                    text, sizeof text, "%s moved %+.3g%% from its value at the first %s (maxChangePercent %g)",
+                    score.name.c_str(), change, plan.stability.parameter.c_str(), plan.stability.maxChangePercent);
+                *why = text;
+            }
+            return false;
+        }
+    }
+    return true;
 }
 
 void makeRunCase(const fs::path& caseRoot, const fs::path& studyFolder, const fs::path& dest,

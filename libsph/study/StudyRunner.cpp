@@ -167,15 +167,21 @@ void readScore(const StudyScore& score, const fs::path& runCase, Real& value, Re
 
 StudyResult runStudyCase(const StudyPlan& plan, const fs::path& runCase) {
     StudyResult r;
+    // failed: sphSolve stopped (a blow-up, a violated limit); error: another step failed
     auto failed = [&](const std::string& message) {
         r.status = "failed";
+        r.message = message;
+        return r;
+    };
+    auto error = [&](const std::string& message) {
+        r.status = "error";
         r.message = message;
         return r;
     };
     const fs::path bin = binDir();
     const Command generate =
         run("'" + (bin / "sphGenerate").string() + "'", runCase, runCase / "log.sphGenerate", plan.threads);
-    if (generate.status != 0) return failed("sphGenerate: " + lastLine(readText(runCase / "log.sphGenerate")));
+    if (generate.status != 0) return error("sphGenerate: " + lastLine(readText(runCase / "log.sphGenerate")));
     const Command solve = run("'" + (bin / "sphSolve").string() + "'", runCase, runCase / "log.sphSolve", plan.threads);
     const std::string log = readText(runCase / "log.sphSolve");
     r.wallTime = solve.seconds;
@@ -204,12 +210,12 @@ StudyResult runStudyCase(const StudyPlan& plan, const fs::path& runCase) {
         if (plan.slamLoads) {
             if (run("'" + (bin / "sphSlamLoads").string() + "'", runCase, runCase / "log.sphSlamLoads", plan.threads)
                     .status != 0)
-                return failed("sphSlamLoads: " + lastLine(readText(runCase / "log.sphSlamLoads")));
+                return error("sphSlamLoads: " + lastLine(readText(runCase / "log.sphSlamLoads")));
         }
         for (std::size_t k = 0; k < plan.postProcess.size(); ++k) {
             const fs::path postLog = runCase / ("log.postProcess" + std::to_string(k + 1));
             if (run(plan.postProcess[k], runCase, postLog, plan.threads).status != 0)
-                return failed("'" + plan.postProcess[k] + "': " + lastLine(readText(postLog)));
+                return error("'" + plan.postProcess[k] + "': " + lastLine(readText(postLog)));
         }
         for (const StudyScore& score : plan.scores) {
             Real value = NAN, reference = NAN;
@@ -217,7 +223,7 @@ StudyResult runStudyCase(const StudyPlan& plan, const fs::path& runCase) {
             r.scores[score.name] = value;
             r.references[score.name] = reference;
         }
-    } catch (const Error& e) { return failed(e.what()); }
+    } catch (const Error& e) { return error(e.what()); }
     r.status = "finished";
     return r;
 }
@@ -273,7 +279,9 @@ bool readStudyResult(const fs::path& runCase, const StudyRunSpec& run, StudyResu
 
 void writeStudyTable(const StudyPlan& plan, const std::vector<StudyResult>& results, const fs::path& file) {
     std::ostringstream out;
-    out << "run,variant,dx,default,status,wallTime_s,steps,endTime_s,particleSteps_per_s,peakMemory_MB";
+    out << "run,variant,dx,default";
+    if (plan.hasStability) out << ",stability_parameter,stability_value,stable";
+    out << ",status,wallTime_s,steps,endTime_s,particleSteps_per_s,peakMemory_MB";
     for (const StudyScore& s : plan.scores)
         out << "," << s.name << "," << s.name << "_reference," << s.name << "_error_percent";
     out << ",message\n";
@@ -287,7 +295,18 @@ void writeStudyTable(const StudyPlan& plan, const std::vector<StudyResult>& resu
         const StudyResult& r = results[k];
         out << run.name << "," << run.variant;
         put(run.dx);
-        out << "," << (run.isDefault ? 1 : 0) << "," << r.status;
+        out << "," << (run.isDefault ? 1 : 0);
+        if (plan.hasStability) {
+            out << "," << plan.stability.parameter;
+            put(run.stabilityValue);
+            std::size_t first = k;
+            while (first > 0 && plan.runs[first - 1].ladder == run.ladder) --first;
+            out << ","
+                << (r.status == "skipped" || r.status == "error" ? ""
+                    : isStable(plan, r, results[first])          ? "1"
+                                                                 : "0");
+        }
+        out << "," << r.status;
         put(r.wallTime);
         out << "," << r.steps;
         put(r.endTime);

@@ -108,7 +108,7 @@ for bad, expected in [
     ("set: {sphSchemes.kernal: cubicSpline}", ["kernal", "did you mean 'kernel'", "studyDict"]),
     ("set: {nosuchDict.key: 1}", ["studyDict", "'nosuchDict.key'", "no system/nosuchDict"]),
     ("set: {sphSchemes: 1}", ["studyDict", "expected a dictionary file and key path"]),
-    ("set: {controlDict.CFL: 2}", ["studyDict", "out of range", "CFL"]),
+    ("set: {controlDict.CFL: 3}", ["studyDict", "out of range", "CFL"]),
 ]:
     c.write("system/studyDict", f"variants:\n  - name: bad\n    {bad}\nscores:\n  - {{type: slamLoads, name: C_F, "
             "quantity: C_F (window mean), reference: Zhao & Faltinsen 1993}\n")
@@ -126,15 +126,18 @@ report(failures, f"a table score without referenceValue refused: {r.stderr.strip
        r.returncode != 0 and "referenceValue" in r.stderr and not os.path.exists(os.path.join(c.root, "study")))
 c.clean()
 
-# every tutorial's study dictionary is valid and its settings pass the schemas (-dryRun)
+# every tutorial's study dictionaries (studyDict, stabilityDict) are valid and their settings
+# pass the schemas (-dryRun)
 for tutorial in sorted(os.listdir(os.path.join(srcdir, "tutorials"))):
-    if os.path.isfile(os.path.join(srcdir, "tutorials", tutorial, "system", "studyDict")):
-        t = Case(bindir, srcdir, tutorial)
-        r = subprocess.run([os.path.join(bindir, "sphStudy"), "-case", t.root, "-dryRun"], capture_output=True,
-                           text=True)
-        report(failures, f"{tutorial}'s studyDict: sphStudy -dryRun exits 0 ({r.stderr.strip()[-200:]})",
-               r.returncode == 0 and "(default)" in r.stdout and not os.path.exists(os.path.join(t.root, "study")))
-        t.clean()
+    for name in ("studyDict", "stabilityDict"):
+        if os.path.isfile(os.path.join(srcdir, "tutorials", tutorial, "system", name)):
+            t = Case(bindir, srcdir, tutorial)
+            r = subprocess.run([os.path.join(bindir, "sphStudy"), "-case", t.root, "-dict",
+                                os.path.join(t.root, "system", name), "-dryRun"], capture_output=True, text=True)
+            report(failures, f"{tutorial}'s {name}: sphStudy -dryRun exits 0 ({r.stderr.strip()[-200:]})",
+                   r.returncode == 0 and "(default)" in r.stdout and
+                   not any(os.path.exists(os.path.join(t.root, f)) for f in ("study", "stability")))
+            t.clean()
 
 if failures:
     print("FAILED:\n  " + "\n  ".join(failures))

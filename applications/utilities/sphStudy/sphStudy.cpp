@@ -24,7 +24,9 @@ int main(int argc, char** argv) {
                       "Runs a study of the case: every variant of system/studyDict (a set of dictionary keys\n"
                       "and values) at every spacing, in copies under the study folder, one run at a time;\n"
                       "writes <folder>/study.csv and a chart per score (error against wall time, with the\n"
-                      "Pareto front, and against the spacing). Finished runs are kept and not run again.",
+                      "Pareto front, and against the spacing). Finished runs are kept and not run again.\n"
+                      "With a stability block, each variant climbs one setting's values until a run is\n"
+                      "unstable, and <folder>/stability.png maps the stable range of each.",
                       {{"dict", "FILE", "the study dictionary (default: system/studyDict)"},
                        {"dryRun", "", "check the study and every run's settings, print the plan, and exit"},
                        {"listKeys", "", "print the keys of system/studyDict, and exit"}});
@@ -67,10 +69,18 @@ int main(int argc, char** argv) {
         }
 
         std::vector<sph::StudyResult> results(plan.runs.size());
+        // a stability map: the values beyond an unstable run (or an error) are not run
+        std::string stoppedLadder, stoppedBecause;
         for (std::size_t k = 0; k < plan.runs.size(); ++k) {
             const sph::StudyRunSpec& run = plan.runs[k];
             const fs::path runCase = plan.folder / run.name;
             sph::StudyResult& r = results[k];
+            if (plan.hasStability && run.ladder == stoppedLadder) {
+                r.status = "skipped";
+                r.message = "not run: " + stoppedBecause;
+                std::printf("run %zu/%zu %s: %s\n", k + 1, plan.runs.size(), run.name.c_str(), r.message.c_str());
+                continue;
+            }
             const bool kept = sph::readStudyResult(runCase, run, r);
             if (!kept) {
                 if (fs::exists(runCase)) {
@@ -97,10 +107,21 @@ int main(int argc, char** argv) {
                                   100 * (r.scores.at(s.name) / r.references.at(s.name) - 1));
                     scores += text;
                 }
-            std::printf("run %zu/%zu %s: %s%s in %.1f s, %.3g particle-steps/s, %.0f MB%s%s\n", k + 1, plan.runs.size(),
-                        run.name.c_str(), r.status.c_str(), kept ? " (kept from before)" : "", r.wallTime,
-                        r.particleStepsPerSecond, r.peakMemoryMB, scores.c_str(),
-                        r.status == "failed" ? (": " + r.message).c_str() : "");
+            std::string why, stability;
+            if (plan.hasStability) {
+                std::size_t first = k;
+                while (first > 0 && plan.runs[first - 1].ladder == run.ladder) --first;
+                const bool stable = sph::isStable(plan, r, results[first], &why);
+                stability = r.status == "error" ? ", no verdict (an error)" : stable ? ", stable" : ", unstable";
+                if (!stable)
+                    stoppedLadder = run.ladder,
+                    stoppedBecause = run.name + (r.status == "error" ? " ended with an error" : " was unstable");
+                if (!stable && r.status == "finished") stability += ": " + why;
+            }
+            std::printf("run %zu/%zu %s: %s%s in %.1f s, %.3g particle-steps/s, %.0f MB%s%s%s\n", k + 1,
+                        plan.runs.size(), run.name.c_str(), r.status.c_str(), kept ? " (kept from before)" : "",
+                        r.wallTime, r.particleStepsPerSecond, r.peakMemoryMB, scores.c_str(), stability.c_str(),
+                        r.status == "failed" || r.status == "error" ? (": " + r.message).c_str() : "");
             std::fflush(stdout);
         }
         sph::writeStudyTable(plan, results, plan.folder / "study.csv");
