@@ -69,6 +69,10 @@ add_test(NAME sphStudy
 add_test(NAME knownFailures
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/knownFailures.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 
+# sphSolve's start-up report (what the scene needs) on the wedge entry and the still tank
+add_test(NAME sceneReport
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/sceneReport.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+
 # The wedgeEntry tutorial's ParaView script, headless (skipped without ParaView)
 add_test(NAME paraviewSnapshot
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/paraviewSnapshot.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,79 @@
+#!/usr/bin/python3
+"""sphSolve's start-up report, what the scene needs (solver/SceneReport.cpp), on the wedge
+entry at dx = 0.0025 m and on the still tank: each estimate from the case's own numbers
+(V = 5 m/s, the wedge's half-breadth, c0 = 250 m/s, endTime 12 ms), the C_F errors read
+from etc/sceneEstimates.yaml at the case's Mach number and particle count, and a symmetry
+plane proposed where the geometry allows one (the tank) and not where the case uses it.
+Usage: sceneReport.py <bin dir> <source dir>
+"""
+import math
+import os
+import re
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "regression"))
+from caseTools import Case, report  # noqa: E402
+
+bindir, srcdir = sys.argv[1:3]
+failures = []
+
+
+def scene(c):
+    c.run("sphGenerate")
+
+    r = subprocess.run([os.path.join(bindir, "sphSolve"), "-case", c.root, "-dryRun"], capture_output=True, text=True)
+    report(failures, f"{os.path.basename(c.root)}: sphSolve -dryRun exits 0 ({r.stderr.strip()[-200:]})",
+           r.returncode == 0)
+    lines = {}
+    for line in r.stdout.splitlines():
+        m = re.match(r"  (Scene|Gravity|Viscosity|Sound|Resolution|Symmetry)\s+(.*)", line)
+        if m:
+            lines[m.group(1)] = m.group(2)
+    return lines
+
+
+def number(pattern, text):
+    m = re.search(pattern, text or "")
+    return float(m.group(1)) if m else float("nan")
+
+
+c = Case(bindir, srcdir, "wedgeEntry")
+c.edit("system/sphGenerateDict", "dx", "0.0025")
+s = scene(c)
+half = number(r"half-breadth (\S+) m", s.get("Scene"))
+report(failures, f"wedge: entering at 5 m/s, half-breadth {half} m (the wedge's 0.3 m less the lattice's margin)",
+       "entering at 5 m/s" in s.get("Scene", "") and 0.28 < half < 0.31)
+froude = number(r"V/sqrt\(g L\) = (\S+),", s.get("Gravity"))
+report(failures, f"wedge: Froude number {froude} = 5 / sqrt(9.81 L)", abs(froude / (5 / math.sqrt(9.81 * half)) - 1)
+       < 0.01)
+share = number(r"g \(V T\)/V\^2 = (\S+) ", s.get("Gravity"))
+report(failures, f"wedge: gravity's share g T / V = {share} (9.81 x 0.012 / 5 = 0.0235), off is right",
+       abs(share - 0.0235) < 2e-4 and "off is right" in s.get("Gravity", ""))
+re_ = number(r"V L/nu = (\S+) ", s.get("Viscosity"))
+report(failures, f"wedge: Reynolds number {re_} = 5 L / 1e-6, inviscid is right",
+       abs(re_ / (5 * half / 1e-6) - 1) < 0.01 and "inviscid is right" in s.get("Viscosity", ""))
+report(failures, "wedge: Mach number 0.02 and the c0 study's -1.4% at it",
+       "V/c0 = 0.02:" in s.get("Sound", "") and "C_F 1.4% low" in s.get("Sound", ""))
+n0 = number(r": (\S+) at t = 0.004 s", s.get("Resolution"))
+# the wetted half-width at 4 ms: V t / tan 30 deg = 0.0346 m, over dx 0.0025
+report(failures, f"wedge: {n0} particles per geometric half-width at 4 ms (0.0346 m / dx = 13.9)",
+       abs(n0 - 13.9) < 0.7 and "slamLoadsDict's window" in s.get("Resolution", ""))
+report(failures, "wedge: the convergence table's +1.8% at that count",
+       "error near +1.8% at" in s.get("Resolution", ""))
+report(failures, f"wedge: the symmetry plane it uses, no other ({s.get('Symmetry')})",
+       s.get("Symmetry", "").startswith("used: x"))
+c.clean()
+
+c = Case(bindir, srcdir, "hydrostaticTank")
+s = scene(c)
+report(failures, f"still tank: a free-surface flow, gravity drives it ({s.get('Gravity')})",
+       "no body entering" in s.get("Scene", "") and "drives the flow" in s.get("Gravity", ""))
+report(failures, f"still tank: a symmetry plane proposed at the tank's middle ({s.get('Symmetry')})",
+       "symmetric about x = " in s.get("Symmetry", "") and "symmetryPlane" in s.get("Symmetry", ""))
+c.clean()
+
+if failures:
+    print("FAILED:\n  " + "\n  ".join(failures))
+    sys.exit(1)
+print("sceneReport: all checks passed")
