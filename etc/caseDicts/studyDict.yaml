@@ -51,9 +51,10 @@ keys:
       a stability map instead of a plain study: every variant at every spacing runs along
       the values of one setting, in the order given (from the mildest to the harshest),
       until a run is unstable: sphSolve stops (a blow-up, a violated limit, a particle out
-      of the domain) or, with maxChangePercent, a score moves away from its value at the first; the values beyond
-      the first unstable run are not run. study.csv gets the setting's value and a stable
-      column, and <folder>/stability.png draws the stable range of each variant
+      of the domain) or, with maxChangePercent, a score moves too far from its value at the
+      first; the values beyond the first unstable run are not run. study.csv gets each
+      run's ladder (its variant and spacing), the setting's value and a stable column, and
+      <folder>/stability.png draws the stable range of each ladder
     keys:
       parameter:
         type: word

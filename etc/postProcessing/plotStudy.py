@@ -106,11 +106,11 @@ for score in names:
     plt.close(fig)
 
 if rows and "stable" in rows[0]:
-    ladders = list(dict.fromkeys(r["run"][: r["run"].rfind("-")] for r in rows))
+    ladders = list(dict.fromkeys(r["ladder"] for r in rows))
     parameter = rows[0]["stability_parameter"]
     fig, ax = plt.subplots(figsize=(8, 0.55 * len(ladders) + 1.8))
     for y, ladder in enumerate(ladders):
-        mine = [r for r in rows if r["run"][: r["run"].rfind("-")] == ladder]
+        mine = [r for r in rows if r["ladder"] == ladder]
         stable = [number(r["stability_value"]) for r in mine if r["stable"] == "1"]
         if stable:
             ax.plot([number(mine[0]["stability_value"]), stable[-1]], [y, y], "-", color="C2", lw=8, alpha=0.35,

@@ -12,6 +12,7 @@
 #include "core/Error.hpp"
 #include "core/EtcFiles.hpp"
 #include "dictionary/Dictionary.hpp"
+#include "particles/ParticleBounds.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -72,12 +73,7 @@ void Simulation<D>::reportScene() const {
     const EstimateTable resolution = readTable(estimates, "resolution", "particlesPerHalfWidth");
 
     const Real dx = sys_.dx(), t0 = sys_.time(), T = control_.endTime - t0;
-    const auto xf = fluid.vectors<D>(fields::position);
-    BoundBox<D> water{xf[0], xf[0]};
-    for (std::size_t i = 0; i < fluid.size(); ++i) {
-        water.min = water.min.cwiseMin(xf[i]);
-        water.max = water.max.cwiseMax(xf[i]);
-    }
+    const BoundBox<D> water = positionBounds<D>(fluid);
     const Vec<D> size = water.max - water.min + Vec<D>::Constant(dx);
     const Real depth = size[D - 1], g = gravity_.norm();
 
@@ -99,9 +95,7 @@ void Simulation<D>::reportScene() const {
         if (D == 1 || !(v[D - 1] < 0)) continue;
         body = static_cast<int>(k);
         velocity = v;
-        const auto x = s.vectors<D>(fields::position);
-        box = {x[0], x[0]};
-        for (std::size_t i = 0; i < s.size(); ++i) box.min = box.min.cwiseMin(x[i]), box.max = box.max.cwiseMax(x[i]);
+        box = positionBounds<D>(s);
     }
     const Real V = body >= 0 ? -velocity[D - 1] : std::sqrt(2 * std::max<Real>(g, 1e-300) * depth);
     // the body's half-breadth: half its horizontal extent, or all of it from a symmetry plane

@@ -10,6 +10,7 @@
 #include "core/Error.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "kernels/Kernels.hpp"
+#include "particles/ParticleBounds.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -26,26 +27,14 @@ void Simulation<D>::warnOfReflections(const std::array<bool, D>& periodic, bool 
     // more slowly than sound, so waves it sends later come back later still
     const ParticleSet& fluid = sys_.fluid();
     if (fluid.size() == 0 || eos_.gas()) return;
-    const auto xf = fluid.vectors<D>(fields::position);
-    BoundBox<D> water{xf[0], xf[0]};
-    for (std::size_t i = 0; i < fluid.size(); ++i) {
-        water.min = water.min.cwiseMin(xf[i]);
-        water.max = water.max.cwiseMax(xf[i]);
-    }
+    const BoundBox<D> water = positionBounds<D>(fluid);
     for (std::size_t k = 0; k < sys_.solidCount(); ++k) {
         const ParticleSet& body = sys_.solid(k);
         if (!bodies_.motion(k) || !bodies_.motion(k)->translates() || body.size() == 0) continue;
         // the source: the body's part in the water, or its lowest part when it is above it
-        const auto x = body.vectors<D>(fields::position);
-        Real lowest = HUGE_VAL;
-        for (std::size_t i = 0; i < body.size(); ++i) lowest = std::min(lowest, x[i][D - 1]);
+        const Real lowest = positionBounds<D>(body).min[D - 1];
         const Real level = std::max(lowest, water.max[D - 1]) + kernelSupport(scheme_.kernel) * sys_.h();
-        BoundBox<D> box{Vec<D>::Constant(HUGE_VAL), Vec<D>::Constant(-HUGE_VAL)};
-        for (std::size_t i = 0; i < body.size(); ++i)
-            if (x[i][D - 1] <= level) {
-                box.min = box.min.cwiseMin(x[i]);
-                box.max = box.max.cwiseMax(x[i]);
-            }
+        const BoundBox<D> box = positionBounds<D>(body, [&](const Vec<D>& x) { return x[D - 1] <= level; });
         Real nearest = HUGE_VAL;
         for (int a = 0; a < D; ++a) {
             if (periodic[a]) continue;

@@ -36,6 +36,7 @@ struct StudyRunSpec {
     bool isDefault = false;
     std::vector<StudySetting> settings;  // the study's, the variant's, sphGenerateDict.dx, the stability value
     std::string ladder;  // stability map: the variant and spacing whose values this run climbs
+    std::size_t ladderStart = 0;  // the index in StudyPlan::runs of its ladder's first run
     Real stabilityValue = 0;
 };
 

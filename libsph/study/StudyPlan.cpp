@@ -115,6 +115,8 @@ StudyPlan readStudyPlan(const fs::path& caseRoot, const fs::path& studyDict) {
         return settings;
     };
     const std::vector<StudySetting> common = readSettings(dict);
+    std::vector<std::vector<StudySetting>> variantSettings;
+    for (const Dictionary& variant : variants) variantSettings.push_back(readSettings(variant));
     if (dict.has("stability")) {
         const Dictionary s = dict.subDict("stability");
         plan.hasStability = true;
@@ -139,14 +141,14 @@ StudyPlan readStudyPlan(const fs::path& caseRoot, const fs::path& studyDict) {
                     where.error("set", "'" + setting.path + "' is the stability map's parameter: leave it out here");
         };
         clash(common, dict);
-        for (const Dictionary& variant : variants) clash(readSettings(variant), variant);
+        for (std::size_t v = 0; v < variants.size(); ++v) clash(variantSettings[v], variants[v]);
     }
     // the name of the mapped setting in run folders: its last key (dx for the spacing)
     const std::string mapped = plan.stability.parameter.substr(plan.stability.parameter.rfind('.') + 1);
     for (std::size_t v = 0; v < variants.size(); ++v) {
         const Dictionary& variant = variants[v];
         std::vector<StudySetting> settings = common;
-        for (const StudySetting& s : readSettings(variant)) settings.push_back(s);
+        settings.insert(settings.end(), variantSettings[v].begin(), variantSettings[v].end());
         const std::vector<Real> dxs = spacings.empty() ? std::vector<Real>{0} : spacings;
         for (Real dx : dxs) {
             StudyRunSpec run;
@@ -161,6 +163,7 @@ StudyPlan readStudyPlan(const fs::path& caseRoot, const fs::path& studyDict) {
                 continue;
             }
             run.ladder = run.name;
+            run.ladderStart = plan.runs.size();
             for (Real value : plan.stability.values) {
                 StudyRunSpec step = run;
                 step.stabilityValue = value;

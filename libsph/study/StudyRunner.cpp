@@ -168,16 +168,13 @@ void readScore(const StudyScore& score, const fs::path& runCase, Real& value, Re
 StudyResult runStudyCase(const StudyPlan& plan, const fs::path& runCase) {
     StudyResult r;
     // failed: sphSolve stopped (a blow-up, a violated limit); error: another step failed
-    auto failed = [&](const std::string& message) {
-        r.status = "failed";
+    auto stopped = [&](const char* status, const std::string& message) {
+        r.status = status;
         r.message = message;
         return r;
     };
-    auto error = [&](const std::string& message) {
-        r.status = "error";
-        r.message = message;
-        return r;
-    };
+    auto failed = [&](const std::string& message) { return stopped("failed", message); };
+    auto error = [&](const std::string& message) { return stopped("error", message); };
     const fs::path bin = binDir();
     const Command generate =
         run("'" + (bin / "sphGenerate").string() + "'", runCase, runCase / "log.sphGenerate", plan.threads);
@@ -280,7 +277,7 @@ bool readStudyResult(const fs::path& runCase, const StudyRunSpec& run, StudyResu
 void writeStudyTable(const StudyPlan& plan, const std::vector<StudyResult>& results, const fs::path& file) {
     std::ostringstream out;
     out << "run,variant,dx,default";
-    if (plan.hasStability) out << ",stability_parameter,stability_value,stable";
+    if (plan.hasStability) out << ",ladder,stability_parameter,stability_value,stable";
     out << ",status,wallTime_s,steps,endTime_s,particleSteps_per_s,peakMemory_MB";
     for (const StudyScore& s : plan.scores)
         out << "," << s.name << "," << s.name << "_reference," << s.name << "_error_percent";
@@ -297,14 +294,12 @@ void writeStudyTable(const StudyPlan& plan, const std::vector<StudyResult>& resu
         put(run.dx);
         out << "," << (run.isDefault ? 1 : 0);
         if (plan.hasStability) {
-            out << "," << plan.stability.parameter;
+            out << "," << run.ladder << "," << plan.stability.parameter;
             put(run.stabilityValue);
-            std::size_t first = k;
-            while (first > 0 && plan.runs[first - 1].ladder == run.ladder) --first;
             out << ","
-                << (r.status == "skipped" || r.status == "error" ? ""
-                    : isStable(plan, r, results[first])          ? "1"
-                                                                 : "0");
+                << (r.status == "skipped" || r.status == "error"  ? ""
+                    : isStable(plan, r, results[run.ladderStart]) ? "1"
+                                                                  : "0");
         }
         out << "," << r.status;
         put(r.wallTime);

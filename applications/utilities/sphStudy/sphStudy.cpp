@@ -109,9 +109,7 @@ int main(int argc, char** argv) {
                 }
             std::string why, stability;
             if (plan.hasStability) {
-                std::size_t first = k;
-                while (first > 0 && plan.runs[first - 1].ladder == run.ladder) --first;
-                const bool stable = sph::isStable(plan, r, results[first], &why);
+                const bool stable = sph::isStable(plan, r, results[run.ladderStart], &why);
                 stability = r.status == "error" ? ", no verdict (an error)" : stable ? ", stable" : ", unstable";
                 if (!stable)
                     stoppedLadder = run.ladder,
