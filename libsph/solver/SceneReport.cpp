@@ -97,7 +97,19 @@ void Simulation<D>::reportScene() const {
         velocity = v;
         box = positionBounds<D>(s);
     }
-    const Real V = body >= 0 ? -velocity[D - 1] : std::sqrt(2 * std::max<Real>(g, 1e-300) * depth);
+    // the speed scale: the body's entry speed, sqrt(2 g H) under gravity, or else the largest
+    // particle speed at the start (a lid, a moving wall); none where everything is at rest
+    Real V = 0;
+    if (body >= 0)
+        V = -velocity[D - 1];
+    else if (g > 0)
+        V = std::sqrt(2 * g * depth);
+    else
+        for (const ParticleSet& set : sys_.sets())
+            if (set.hasField(fields::velocity)) {
+                const auto v = set.vectors<D>(fields::velocity);
+                for (std::size_t i = 0; i < set.size(); ++i) V = std::max<Real>(V, v[i].norm());
+            }
     // the body's half-breadth: half its horizontal extent, or all of it from a symmetry plane
     Real halfBreadth = 0;
     if (body >= 0)
@@ -113,9 +125,16 @@ void Simulation<D>::reportScene() const {
         if (body >= 0)
             scene += "; body '" + sys_.solid(body).name() + "' entering at " + g3(V) + " m/s, half-breadth " +
                      g3(halfBreadth) + " m";
-        else
+        else if (g > 0)
             scene += "; no body entering: a free-surface flow, its speed scale sqrt(2 g H) = " + g3(V) +
                      " m/s over the depth H = " + g3(depth) + " m";
+        else if (V > 0)
+            scene += "; no body entering, no gravity: the speed scale is the largest particle speed at the start, " +
+                     g3(V) + " m/s, over the fluid's height " + g3(depth) + " m";
+        else
+            scene +=
+                "; no body entering, no gravity, everything at rest at the start: no speed scale, so no "
+                "Reynolds or Mach number";
         std::printf("  Scene        %s\n", scene.c_str());
     }
     if (body >= 0 && T > 0) {
@@ -141,9 +160,9 @@ void Simulation<D>::reportScene() const {
             g > 0 ? "on" : "off", g3(froude).c_str(), g3(ratio).c_str(), g3(100 * ratio).c_str(), advice.c_str());
     } else if (body < 0) {
         std::printf("  Gravity      %s%s\n", g > 0 ? "on" : "off",
-                    g > 0 ? ": it drives the flow" : ": no body enters and nothing drives the flow but its start");
+                    g > 0 ? ": it drives the flow" : ": the flow is driven by its walls, a body force or its start");
     }
-    {
+    if (V > 0) {
         const bool given = nu_ > 0;
         const Real nu = given ? nu_ : 1e-6, Re = V * L / nu;
         std::string advice;
@@ -162,7 +181,7 @@ void Simulation<D>::reportScene() const {
                     g3(L).c_str(), g3(nu).c_str(), given ? "" : ", water's: constant/fluidProperties has none",
                     advice.c_str());
     }
-    {
+    if (V > 0) {
         const Real Ma = V / eos_.c0;
         std::string estimate;
         if (body >= 0) {
@@ -175,7 +194,8 @@ void Simulation<D>::reportScene() const {
                           compressibility.x.back());
             estimate = text;
         }
-        std::string advice = Ma > 0.11 ? ": raise c0 to 10 or more times the flow's speed"
+        std::string advice = Ma > 0.11 ? ": raise c0 to 10 or more times the flow's largest speed, where the flow "
+                                         "reaches this one (a still tank does not)"
                              : Ma < 0.01 && body < 0
                                  ? ": c0 could be lower (the steps scale with c0; 10 times the speed is usual)"
                                  : "";
@@ -248,10 +268,14 @@ void Simulation<D>::reportScene() const {
                 used += std::string(used.empty() ? "" : ", ") + "xyz"[a] + " (a symmetry plane)";
                 continue;
             }
-            if (sys_.periodic()[a] || velocity[a] != 0 || gravity_[a] != 0) continue;
+            if (sys_.periodic()[a] || gravity_[a] != 0) continue;
             bool symmetric = true;
             for (const ParticleSet& set : sys_.sets()) {
                 if (!symmetric) break;
+                if (set.hasField(fields::velocity)) {  // (motion along the axis: a lid, a sliding wall, a body)
+                    const auto v = set.vectors<D>(fields::velocity);
+                    for (std::size_t i = 0; symmetric && i < set.size(); ++i) symmetric = v[i][a] == 0;
+                }
                 const auto p = set.vectors<D>(fields::position);
                 std::vector<Real> left, right;
                 for (std::size_t i = 0; i < set.size(); ++i)

@@ -3,7 +3,8 @@
 entry at dx = 0.0025 m and on the still tank: each estimate from the case's own numbers
 (V = 5 m/s, the wedge's half-breadth, c0 = 250 m/s, endTime 12 ms), the C_F errors read
 from etc/sceneEstimates.yaml at the case's Mach number and particle count, and a symmetry
-plane proposed where the geometry allows one (the tank) and not where the case uses it.
+plane proposed where the geometry allows one (the tank) and not where the case uses it or a
+lid moves along it; without gravity the lid's speed is the scale, and at rest there is none.
 Usage: sceneReport.py <bin dir> <source dir>
 """
 import math
@@ -71,6 +72,22 @@ report(failures, f"still tank: a free-surface flow, gravity drives it ({s.get('G
        "no body entering" in s.get("Scene", "") and "drives the flow" in s.get("Gravity", ""))
 report(failures, f"still tank: a symmetry plane proposed at the tank's middle ({s.get('Symmetry')})",
        "symmetric about x = " in s.get("Symmetry", "") and "symmetryPlane" in s.get("Symmetry", ""))
+c.clean()
+
+# without gravity: the lid's speed is the scale (Re = 1 m/s x 1 m / 0.01 m^2/s = 100) and the
+# lid's motion along x rules out the plane; at rest (Poiseuille, driven by a body force) no scale
+c = Case(bindir, srcdir, "lidDrivenCavity")
+s = scene(c)
+report(failures, f"lid-driven cavity: the lid's 1 m/s is the speed scale, Re = 100 ({s.get('Viscosity')})",
+       "largest particle speed at the start, 1 m/s" in s.get("Scene", "") and
+       abs(number(r"V L/nu = (\S+) ", s.get("Viscosity")) - 100) < 1)
+report(failures, f"lid-driven cavity: no symmetry plane, the lid moves along x ({s.get('Symmetry')})",
+       s.get("Symmetry", "").startswith("none"))
+c.clean()
+c = Case(bindir, srcdir, "poiseuilleFlow")
+s = scene(c)
+report(failures, f"Poiseuille flow at rest: no speed scale, no Reynolds or Mach line ({s.get('Scene')})",
+       "no speed scale" in s.get("Scene", "") and "Viscosity" not in s and "Sound" not in s)
 c.clean()
 
 if failures:
