@@ -3,8 +3,8 @@
 //     start state and the dictionaries it estimates what the scene is and what it could leave
 //     out: the Froude number of an entry (gravity), the Reynolds number (viscosity), the Mach
 //     number and the compressibility error the suite's c0 study implies, the particles per
-//     wetted half-width and the resolution error its convergence study implies, and the
-//     symmetries the geometry and motion allow. The measured tables are etc/sceneEstimates.yaml.
+//     wetted half-width, the resolution error its convergence study implies and the spacings
+//     of a convergence study (sphStudy -proposeSpacings reads that line), and the symmetries the geometry and motion allow. The measured tables are etc/sceneEstimates.yaml.
 
 #include "solver/Simulation.hpp"
 
@@ -258,6 +258,22 @@ void Simulation<D>::reportScene() const {
             "t = %.4g s, %.3g at t = %.4g s (%s)%s\n",
             n0, start, n1, end, fromDict ? "slamLoadsDict's window" : "a quarter into the run and its end",
             estimate.c_str());
+        if (n0 > 0) {
+            // the spacings at which this body has the counts of wedgeEntry's convergence runs
+            // (sphStudy -proposeSpacings reads the bracketed list of this line)
+            std::string counts, errors, spacings;
+            for (std::size_t k = 0; k < resolution.x.size(); ++k) {
+                const char* comma = k ? ", " : "";
+                counts += comma + g3(resolution.x[k]);
+                errors += comma + std::string(resolution.errorPercent[k] > 0 ? "+" : "") +
+                          g3(resolution.errorPercent[k]) + "%";
+                spacings += comma + g3(n0 * dx / resolution.x[k]);
+            }
+            std::printf(
+                "  Convergence  the spacings that give the counts of wedgeEntry's convergence runs at t = %.4g s "
+                "(%s particles; C_F %s there): [%s] m (sphStudy -proposeSpacings)\n",
+                start, counts.c_str(), errors.c_str(), spacings.c_str());
+        }
     }
     {
         // a vertical plane about which every set and the motion are symmetric, not yet used

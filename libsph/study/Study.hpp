@@ -91,6 +91,12 @@ void makeRunCase(const std::filesystem::path& caseRoot, const std::filesystem::p
 //- Run the applications in a prepared run case; never throws for a failed run (the result says)
 StudyResult runStudyCase(const StudyPlan& plan, const std::filesystem::path& runCase);
 
+//- The spacings of a convergence study that sphSolve's start-up report ("What the scene
+//  needs", its Convergence line) proposes for the case, from a copy of its inputs generated
+//  and dry-run in a temporary folder; empty where it proposes none. report: the report's
+//  Resolution and Convergence lines, or why there are none
+std::vector<Real> proposeSpacings(const std::filesystem::path& caseRoot, std::string& report);
+
 //- Result files: written at the end of a run (atomically), read to resume
 void writeStudyResult(const std::filesystem::path& runCase, const StudyRunSpec& run, const StudyResult& result);
 bool readStudyResult(const std::filesystem::path& runCase, const StudyRunSpec& run, StudyResult& result);

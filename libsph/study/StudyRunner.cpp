@@ -225,6 +225,44 @@ StudyResult runStudyCase(const StudyPlan& plan, const fs::path& runCase) {
     return r;
 }
 
+std::vector<Real> proposeSpacings(const fs::path& caseRoot, std::string& report) {
+    const fs::path temp = fs::temp_directory_path() / ("sphStudy-propose-" + std::to_string(getpid()));
+    fs::remove_all(temp);
+    std::string log;
+    try {
+        makeRunCase(caseRoot, caseRoot / "study", temp, {}, "");
+        const fs::path bin = binDir();
+        if (run("'" + (bin / "sphGenerate").string() + "'", temp, temp / "log.sphGenerate", 0).status != 0)
+            fail("sphGenerate on a copy of " + caseRoot.string() + ": " + lastLine(readText(temp / "log.sphGenerate")));
+        if (run("'" + (bin / "sphSolve").string() + "' -dryRun", temp, temp / "log.sphSolve", 0).status != 0)
+            fail("sphSolve -dryRun on a copy of " + caseRoot.string() + ": " +
+                 lastLine(readText(temp / "log.sphSolve")));
+        log = readText(temp / "log.sphSolve");
+    } catch (...) {
+        fs::remove_all(temp);
+        throw;
+    }
+    fs::remove_all(temp);
+    // the report's Resolution and Convergence lines (SceneReport.cpp); the spacings in brackets
+    std::vector<Real> spacings;
+    report.clear();
+    std::istringstream in(log);
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("  Resolution", 0) == 0) report += line + "\n";
+        if (line.rfind("  Convergence", 0) != 0) continue;
+        report += line + "\n";
+        const auto open = line.find('['), close = line.find(']', open);
+        if (open == std::string::npos || close == std::string::npos) fail("sphSolve's Convergence line: " + line);
+        for (const std::string& v : splitComma(line.substr(open + 1, close - open - 1)))
+            spacings.push_back(std::stod(v));
+    }
+    if (spacings.empty())
+        report =
+            "sphSolve's report proposes no spacings for this case: the suite's convergence data are those of a body "
+            "entering water (wedgeEntry), and this case has none entering at the start\n";
+    return spacings;
+}
+
 void writeStudyResult(const fs::path& runCase, const StudyRunSpec& run, const StudyResult& r) {
     YAML::Emitter out;
     out << YAML::BeginMap << YAML::Key << "variant" << YAML::Value << run.variant << YAML::Key << "dx" << YAML::Value

@@ -6,13 +6,25 @@
 - the wedge entry (dx 0.005 m) without particle shifting: the pressure noise at the spray root
   lifts Cp_max more than 20% above Zhao & Faltinsen where the default is within 6%; and a
   step far beyond the limit (CFL 2) wrecks the loads before anything blows up, which the
-  map's maxChangePercent catches (C_F moves more than 25% from its value at CFL 0.6).
+  map's maxChangePercent catches (C_F moves more than 25% from its value at CFL 0.6);
+- the still tank at h = 1.3 dx (the dam break's h) with continuity density and no density
+  diffusion: the particles' pressure noise grows to more than 1% of rho0 g H, where the
+  default's diffusion holds it ten times lower (at the tutorial's h = 2 dx it is small either way);
+- the walls without their contact and backstop (wallBoundary impact none, backstop none): the
+  dam break's run-up jet crosses the right wall with either kernel, and the cubic spline at
+  h = 1.3 dx lets the collapsing column's fluid through the left wall; the defaults keep
+  every fluid particle outside the walls;
+- the tensile instability: the lid-driven cavity without background pressure and without
+  shifting (negative pressure in the vortex) pairs its particles up, where the tutorial's
+  fixes (background pressure 3 rho U^2, shifting) keep them at their spacing.
 Figures: etc/doc/performance.md, "Stability maps". Usage: knownFailures.py <bin dir> <source dir>
 """
 import csv
 import os
 import subprocess
 import sys
+
+import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "regression"))
 from caseTools import Case, report  # noqa: E402
@@ -88,6 +100,99 @@ for variant in ("default", "noShifting"):
            f"{r.get('C_F')} against {rows.get(f'{variant}-dx0.005-CFL0.6', {}).get('C_F')} at 0.6)",
            r.get("stable") == "0")
 c.clean()
+
+
+def run(tutorial, generate={}, control={}, schemes={}, properties={}):
+    """A tutorial's copy with top-level keys edited, generated and solved; the Case"""
+    c = Case(bindir, srcdir, tutorial)
+    for dictionary, keys in (("system/sphGenerateDict", generate), ("system/controlDict", control),
+                             ("system/sphSchemes", schemes), ("constant/fluidProperties", properties)):
+        for key, value in keys.items():
+            c.edit(dictionary, key, value)
+    c.run("sphGenerate")
+    r = c.run("sphSolve", check=False)
+    report(failures, f"{tutorial} {schemes} {properties}: sphSolve exits 0 ({r.stderr.strip()[-200:]})",
+           r.returncode == 0)
+    return c
+
+
+# the still tank: continuity density without diffusion at h = 1.3 dx
+noise = {}
+for name, schemes in (("default", {}), ("noDiffusion", {"densityDiffusion": "{type: none}"})):
+    c = run("hydrostaticTank", {"dx": 0.02}, {"endTime": 5, "writeInterval": 1}, {"hdx": 1.3, **schemes})
+    subprocess.run(["/usr/bin/python3", os.path.join(c.root, "pressureNoise.py"), c.root], check=True,
+                   capture_output=True)
+    table = os.path.join(c.root, "postProcessing", "pressureNoise.csv")
+    noise[name] = np.loadtxt(table, delimiter=",", skiprows=1)[-1, 1]
+    c.clean()
+report(failures, f"still tank, h = 1.3 dx, no density diffusion: pressure noise above 1% of rho0 g H at 5 s "
+       f"({noise['noDiffusion']:.2e})", noise["noDiffusion"] > 1e-2)
+report(failures, f"still tank, h = 1.3 dx, the default diffusion: noise at least 10 times lower "
+       f"({noise['default']:.2e})", noise["default"] < 0.1 * noise["noDiffusion"])
+
+
+def closest_to_walls(c, width=4, height=4):
+    """The fluid's closest approach to the dam-break tank's walls [dx] over the written states
+    (negative: inside a wall), above the walls' top left out"""
+    d = []
+    for _, f in c.times():
+        s = c.read(f)
+        x = s["x"]
+        x = x[x[:, 1] < height]
+        d.append(np.minimum(np.minimum(x[:, 0], width - x[:, 0]), x[:, 1]).min() / s["dx"])
+    return min(d)
+
+
+noContact = "{type: adami, impact: none, backstop: none}"
+for kernel in ("wendlandC2", "cubicSpline"):
+    approach = {}
+    for walls in ("default", noContact):
+        schemes = {"kernel": kernel} | ({} if walls == "default" else {"wallBoundary": walls})
+        c = run("damBreak", {"dx": 0.02}, {"endTime": 1.0, "writeInterval": 0.01}, schemes)
+        approach[walls] = closest_to_walls(c)
+        c.clean()
+    report(failures, f"dam break, {kernel}, no walls' contact: the run-up jet crosses the right wall by more "
+           f"than a spacing ({approach[noContact]:.2f} dx)", approach[noContact] < -1)
+    report(failures, f"dam break, {kernel}, the default walls: every fluid particle outside them "
+           f"({approach['default']:.2f} dx)", approach["default"] > 0.03)
+approach = {}
+for walls in ("default", noContact):
+    schemes = {"kernel": "cubicSpline"} | ({} if walls == "default" else {"wallBoundary": walls})
+    c = run("damBreak", {"dx": 0.01}, {"endTime": 0.3, "writeInterval": 0.01}, schemes)
+    approach[walls] = closest_to_walls(c)
+    c.clean()
+report(failures, f"dam break, dx 0.01 m, cubic spline at h = 1.3 dx, no walls' contact: the collapsing "
+       f"column's fluid enters the left wall by 0.3 s ({approach[noContact]:.2f} dx)", approach[noContact] < -0.1)
+report(failures, f"the same with the default walls: outside them ({approach['default']:.2f} dx)",
+       approach["default"] > 0.1)
+
+
+def paired(c):
+    """The share of fluid particles whose nearest neighbour is closer than 0.7 dx, and the
+    closest pair [dx], in the last written state"""
+    s = c.read(c.times()[-1][1])
+    x = s["x"][:, :2]
+    nearest = np.empty(len(x))
+    for i in range(0, len(x), 500):
+        r = np.linalg.norm(x[i:i + 500, None] - x[None], axis=2)
+        r[np.arange(len(r)), np.arange(i, i + len(r))] = np.inf
+        nearest[i:i + 500] = r.min(axis=1) / s["dx"]
+    return (nearest < 0.7).mean(), nearest.min()
+
+
+# the tensile instability: the lid-driven cavity at rest pressure 0 without shifting
+share = {}
+for name, eos, shifting in (("default", "{type: tait, gamma: 7, backgroundPressure: 3}", "{type: fickian}"),
+                            ("noFix", "{type: tait, gamma: 7, backgroundPressure: 0}", "{type: none}")):
+    c = run("lidDrivenCavity", {"dx": 0.02}, {"endTime": 3, "writeInterval": 1, "functions": "[]"},
+            {"shifting": shifting}, {"equationOfState": eos})
+    share[name] = paired(c)
+    c.clean()
+report(failures, f"cavity without background pressure and shifting: more than 20% of the particles paired "
+       f"closer than 0.7 dx at 3 s ({100 * share['noFix'][0]:.1f}%, closest {share['noFix'][1]:.2f} dx)",
+       share["noFix"][0] > 0.2)
+report(failures, f"cavity with the tutorial's fixes: under 1% ({100 * share['default'][0]:.1f}%, closest "
+       f"{share['default'][1]:.2f} dx)", share["default"][0] < 0.01)
 
 if failures:
     print("FAILED:\n  " + "\n  ".join(failures))

@@ -28,7 +28,7 @@ def scene(c):
            r.returncode == 0)
     lines = {}
     for line in r.stdout.splitlines():
-        m = re.match(r"  (Scene|Gravity|Viscosity|Sound|Resolution|Symmetry)\s+(.*)", line)
+        m = re.match(r"  (Scene|Gravity|Viscosity|Sound|Resolution|Convergence|Symmetry)\s+(.*)", line)
         if m:
             lines[m.group(1)] = m.group(2)
     return lines
@@ -62,6 +62,15 @@ report(failures, f"wedge: {n0} particles per geometric half-width at 4 ms (0.034
        abs(n0 - 13.9) < 0.7 and "slamLoadsDict's window" in s.get("Resolution", ""))
 report(failures, "wedge: the convergence table's +1.8% at that count",
        "error near +1.8% at" in s.get("Resolution", ""))
+# the spacings of a convergence study: the geometric half-width at 4 ms over the table's counts
+spacings = [float(v) for v in re.search(r"\[(.*)\] m", s.get("Convergence", "[]")).group(1).split(",")]
+report(failures, f"wedge: the spacings of a convergence study 0.0346 m / (6.96, 13.9, 27.8) ({spacings})",
+       len(spacings) == 3 and all(abs(v / (0.0346 / n) - 1) < 0.05 for v, n in zip(spacings, (6.96, 13.9, 27.8))))
+r = subprocess.run([os.path.join(bindir, "sphStudy"), "-case", c.root, "-proposeSpacings"], capture_output=True,
+                   text=True)
+report(failures, "wedge: sphStudy -proposeSpacings prints them as studyDict's spacings "
+       f"({r.stdout.strip().splitlines()[-1:]})",
+       r.returncode == 0 and "spacings: [" + ", ".join("%g" % v for v in spacings) + "]" in r.stdout)
 report(failures, f"wedge: the symmetry plane it uses, no other ({s.get('Symmetry')})",
        s.get("Symmetry", "").startswith("used: x"))
 c.clean()
@@ -70,6 +79,11 @@ c = Case(bindir, srcdir, "hydrostaticTank")
 s = scene(c)
 report(failures, f"still tank: a free-surface flow, gravity drives it ({s.get('Gravity')})",
        "no body entering" in s.get("Scene", "") and "drives the flow" in s.get("Gravity", ""))
+report(failures, "still tank: no convergence spacings (no body entering)", "Convergence" not in s)
+r = subprocess.run([os.path.join(bindir, "sphStudy"), "-case", c.root, "-proposeSpacings"], capture_output=True,
+                   text=True)
+report(failures, f"still tank: sphStudy -proposeSpacings says why it proposes none ({r.stdout.strip()[:80]})",
+       r.returncode == 0 and "proposes no spacings" in r.stdout and "spacings: [" not in r.stdout)
 report(failures, f"still tank: a symmetry plane proposed at the tank's middle ({s.get('Symmetry')})",
        "symmetric about x = " in s.get("Symmetry", "") and "symmetryPlane" in s.get("Symmetry", ""))
 c.clean()

@@ -9,6 +9,7 @@ Usage: sphStudyTest.py <bin dir> <source dir>
 """
 import csv
 import os
+import re
 import subprocess
 import sys
 
@@ -126,18 +127,23 @@ report(failures, f"a table score without referenceValue refused: {r.stderr.strip
        r.returncode != 0 and "referenceValue" in r.stderr and not os.path.exists(os.path.join(c.root, "study")))
 c.clean()
 
-# every tutorial's study dictionaries (studyDict, stabilityDict) are valid and their settings
-# pass the schemas (-dryRun)
+# every tutorial's study dictionaries (any file in system/ with a top-level variants key:
+# studyDict, stabilityDict, soundSpeedMapDict) are valid and their settings pass the schemas
+# (-dryRun), which makes no study folder
 for tutorial in sorted(os.listdir(os.path.join(srcdir, "tutorials"))):
-    for name in ("studyDict", "stabilityDict"):
-        if os.path.isfile(os.path.join(srcdir, "tutorials", tutorial, "system", name)):
-            t = Case(bindir, srcdir, tutorial)
-            r = subprocess.run([os.path.join(bindir, "sphStudy"), "-case", t.root, "-dict",
-                                os.path.join(t.root, "system", name), "-dryRun"], capture_output=True, text=True)
-            report(failures, f"{tutorial}'s {name}: sphStudy -dryRun exits 0 ({r.stderr.strip()[-200:]})",
-                   r.returncode == 0 and "(default)" in r.stdout and
-                   not any(os.path.exists(os.path.join(t.root, f)) for f in ("study", "stability")))
-            t.clean()
+    system = os.path.join(srcdir, "tutorials", tutorial, "system")
+    for name in sorted(os.listdir(system)):
+        text = open(os.path.join(system, name)).read()
+        if not re.search(r"^variants:", text, re.M):
+            continue
+        m = re.search(r"^folder: *(\S+)", text, re.M)
+        folder = m.group(1) if m else "study"
+        t = Case(bindir, srcdir, tutorial)
+        r = subprocess.run([os.path.join(bindir, "sphStudy"), "-case", t.root, "-dict",
+                            os.path.join(t.root, "system", name), "-dryRun"], capture_output=True, text=True)
+        report(failures, f"{tutorial}'s {name}: sphStudy -dryRun exits 0 ({r.stderr.strip()[-200:]})",
+               r.returncode == 0 and "(default)" in r.stdout and not os.path.exists(os.path.join(t.root, folder)))
+        t.clean()
 
 if failures:
     print("FAILED:\n  " + "\n  ".join(failures))

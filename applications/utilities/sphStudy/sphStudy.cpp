@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
                       "unstable, and <folder>/stability.png maps the stable range of each.",
                       {{"dict", "FILE", "the study dictionary (default: system/studyDict)"},
                        {"dryRun", "", "check the study and every run's settings, print the plan, and exit"},
+                       {"proposeSpacings", "",
+                        "print the spacings of a convergence study that sphSolve's start-up report proposes "
+                        "(a copy of the case generated and dry-run), and exit"},
                        {"listKeys", "", "print the keys of system/studyDict, and exit"}});
     return sph::runApplication(args, argc, argv, [&](const sph::ArgList& a) {
         if (a.found("listKeys")) {
@@ -38,6 +41,20 @@ int main(int argc, char** argv) {
         fs::path root = fs::absolute(a.casePath()).lexically_normal();
         if (root.filename().empty()) root = root.parent_path();  // ("case/" and "." name the folder)
         const fs::path dictFile = a.found("dict") ? fs::absolute(a.value("dict")) : root / "system" / "studyDict";
+        if (a.found("proposeSpacings")) {
+            std::string report;
+            const std::vector<sph::Real> spacings = sph::proposeSpacings(root, report);
+            std::printf("%s", report.c_str());
+            if (spacings.empty()) return;
+            std::string list;
+            for (const sph::Real dx : spacings) {
+                char text[32];
+                std::snprintf(text, sizeof text, "%s%g", list.empty() ? "" : ", ", dx);
+                list += text;
+            }
+            std::printf("For system/studyDict:\nspacings: [%s]\n", list.c_str());
+            return;
+        }
         const sph::StudyPlan plan = sph::readStudyPlan(root, dictFile);
         const std::string dictName = dictFile.string();
 
