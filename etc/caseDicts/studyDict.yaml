@@ -133,6 +133,45 @@ keys:
               type: scalar
               required: true
               doc: the reference value
+  peers:
+    type: list
+    default: []
+    doc: >-
+      results of other codes on the same case, not run but drawn on the charts as labelled
+      points (black diamonds, outside the Pareto front) and written to study.csv with status
+      peer: what a user compares the suite's runs with
+    element:
+      type: dict
+      keys:
+        name:
+          type: word
+          required: true
+          doc: the peer's label, e.g. "PySPH 1.0b1 dam_break_2d"
+        source:
+          type: word
+          required: true
+          doc: where and how its figures were measured (the machine, threads, the command)
+        dx:
+          type: scalar
+          unit: m
+          range: "(0, inf)"
+          optional: true
+          doc: its particle spacing (absent - not given)
+        wallTime:
+          type: scalar
+          unit: s
+          range: "(0, inf)"
+          required: true
+          doc: its wall time for the case
+        scores:
+          type: list
+          required: true
+          doc: its values of the study's scores (each named as in scores), against the same references
+          element:
+            type: dict
+            keys:
+              name: {type: word, required: true, doc: the score's name}
+              value: {type: scalar, required: true, doc: the peer's value}
   postProcess:
     type: wordList
     default: []

@@ -6,7 +6,9 @@ Writes <score>.png beside the table for each score: the error against the wall t
 point per finished run (a failed run marked at the bottom of the chart), the Pareto front
 (the runs no other run beats in both) drawn and the case's default marked; where the study
 has two spacings or more, a second panel: the error against the spacing per variant, with
-the order p of a fit |error| = C dx^p over its spacings. A stability map's table (its
+the order p of a fit |error| = C dx^p over its spacings. Peers (rows with status peer: other
+codes' figures from studyDict's peers) are drawn as labelled black diamonds on both panels,
+outside the Pareto front. A stability map's table (its
 stable column) also gets stability.png: per variant and spacing, the values run, stable or
 not (with the time a run stopped), and the stable range drawn as a bar.
 """
@@ -50,6 +52,8 @@ def fitted_order(dx, err):
 table = sys.argv[1]
 with open(table) as f:
     rows = list(csv.DictReader(f))
+peers = [r for r in rows if r["status"] == "peer"]
+rows = [r for r in rows if r["status"] != "peer"]
 names = [c[: -len("_error_percent")] for c in rows[0].keys() if c.endswith("_error_percent")] if rows else []
 spacings = sorted({number(r["dx"]) for r in rows})
 variants = list(dict.fromkeys(r["variant"] for r in rows))
@@ -74,14 +78,21 @@ for score in names:
         ax.plot(number(r["wallTime_s"]), low / 2, "x", color="k")
         ax.annotate(r["run"] + f" ({r['status']})", (number(r["wallTime_s"]), low / 2), fontsize=7, xytext=(4, 3),
                     textcoords="offset points")
+    for r in peers:
+        e = abs(number(r[score + "_error_percent"]))
+        if math.isfinite(e):
+            dx = f", dx {r['dx']} m" if math.isfinite(number(r["dx"])) else ""
+            ax.plot(number(r["wallTime_s"]), max(e, 1e-3), "D", color="k", ms=7)
+            ax.annotate(f"{r['run']} (peer{dx})", (number(r["wallTime_s"]), max(e, 1e-3)), fontsize=7,
+                        xytext=(-6, -10), textcoords="offset points", ha="right")
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("wall time of sphSolve [s]")
+    ax.set_xlabel("wall time [s] (sphSolve; a peer's whole run)")
     ax.set_ylabel(f"|{score} - reference| / reference [%]")
     ax.set_title(f"{score}: error against cost (star: the case's default)")
     ax.grid(True, which="both", alpha=0.3)
     if front:
-        ax.legend()
+        ax.legend(loc="best", fontsize=8, framealpha=0.6)
     if panels == 2:
         ax = axes[0][1]
         for k, v in enumerate(variants):
@@ -94,6 +105,12 @@ for score in names:
             if len(mine) > 1:
                 label += f" (order {fitted_order([d for d, _ in mine], [e for _, e in mine]):.2f})"
             ax.plot([d for d, _ in mine], [e for _, e in mine], "o-", color=f"C{k % 10}", label=label)
+        for r in peers:
+            e, d = abs(number(r[score + "_error_percent"])), number(r["dx"])
+            if math.isfinite(e) and math.isfinite(d):
+                ax.plot(d, max(e, 1e-3), "D", color="k", ms=7)
+                ax.annotate(r["run"] + " (peer)", (d, max(e, 1e-3)), fontsize=7, xytext=(-6, -10),
+                            textcoords="offset points", ha="right")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("dx [m]")

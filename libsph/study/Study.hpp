@@ -48,10 +48,18 @@ struct StudyStability {
     Real maxChangePercent = 0;  // a score's change from the ladder's first run that is unstable
 };
 
+//- Another code's result on the same case: drawn and tabled beside the runs, not run
+struct StudyPeer {
+    std::string name, source;
+    Real dx = 0, wallTime = 0;  // dx 0: not given
+    std::map<std::string, Real> scores;
+};
+
 struct StudyPlan {
     std::filesystem::path caseRoot, folder;
     std::vector<StudyRunSpec> runs;
     std::vector<StudyScore> scores;
+    std::vector<StudyPeer> peers;
     std::vector<std::string> postProcess;
     bool hasStability = false;
     StudyStability stability;

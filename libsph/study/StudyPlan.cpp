@@ -207,6 +207,24 @@ StudyPlan readStudyPlan(const fs::path& caseRoot, const fs::path& studyDict) {
     }
     if (plan.stability.hasMaxChange && plan.scores.empty())
         dict.subDict("stability").error("maxChangePercent", "a limit on the scores' changes needs scores");
+    for (const Dictionary& p : dict.list("peers")) {
+        StudyPeer peer;
+        peer.name = p.word("name");
+        peer.source = p.word("source");
+        if (p.has("dx")) peer.dx = p.scalar("dx");
+        peer.wallTime = p.scalar("wallTime");
+        for (const Dictionary& s : p.list("scores")) {
+            const std::string name = s.word("name");
+            bool known = false;
+            for (const StudyScore& score : plan.scores) known = known || score.name == name;
+            if (!known) s.error("name", "the study has no score named '" + name + "'");
+            if (peer.scores.count(name)) s.error("name", "a second value of '" + name + "'");
+            peer.scores[name] = s.scalar("value");
+        }
+        for (const StudyPeer& other : plan.peers)
+            if (other.name == peer.name) p.error("name", "a second peer named '" + peer.name + "'");
+        plan.peers.push_back(peer);
+    }
     return plan;
 }
 

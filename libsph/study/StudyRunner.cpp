@@ -357,6 +357,32 @@ void writeStudyTable(const StudyPlan& plan, const std::vector<StudyResult>& resu
             if (c == ',' || c == '\n') c = ';';
         out << "," << message << "\n";
     }
+    // the peers: their scores against the references of the default run (or else the first that has one)
+    auto clean = [](std::string text) {
+        for (char& c : text)
+            if (c == ',' || c == '\n') c = ';';
+        return text;
+    };
+    for (const StudyPeer& peer : plan.peers) {
+        out << clean(peer.name) << "," << clean(peer.name);
+        put(peer.dx > 0 ? peer.dx : NAN);
+        out << ",0";
+        if (plan.hasStability) out << ",,,,";
+        out << ",peer";
+        put(peer.wallTime);
+        out << ",,,,";
+        for (const StudyScore& s : plan.scores) {
+            Real ref = NAN;
+            for (std::size_t k = 0; k < plan.runs.size(); ++k)
+                if (results[k].references.count(s.name) && (std::isnan(ref) || plan.runs[k].isDefault))
+                    ref = results[k].references.at(s.name);
+            const Real v = peer.scores.count(s.name) ? peer.scores.at(s.name) : NAN;
+            put(v);
+            put(ref);
+            put(100 * (v / ref - 1));
+        }
+        out << "," << clean(peer.source) << "\n";
+    }
     const fs::path temporary = file.string() + ".part";
     {
         std::ofstream f(temporary);

@@ -95,6 +95,24 @@ report(failures, f"a second sphStudy keeps all six runs ({kept}; exit {second.re
 report(failures, "the records are untouched and the table the same", records == {
     n: os.stat(os.path.join(c.root, "study", n, "studyResult.yaml")).st_mtime_ns for n in rows} and table() == rows)
 
+# peers: another code's figures, not run, tabled against the same reference and drawn
+peer = """peers:
+  - {name: otherCode, source: a test's made-up figures, dx: 0.004, wallTime: 12.5,
+     scores: [{name: C_F, value: 15.5529}]}
+"""
+c.write("system/studyDict", study + peer)
+third = sphStudy()
+p = table().get("otherCode", {})
+report(failures, f"a peer is tabled, not run (status {p.get('status')}, C_F error {p.get('C_F_error_percent')}% "
+       f"against {p.get('C_F_reference')}; {third.stdout.count('(kept from before)')} runs kept)",
+       third.returncode == 0 and p.get("status") == "peer" and abs(float(p.get("C_F_error_percent", "nan")) - 10) < 1e-3
+       and p.get("C_F8ms") == "nan" and third.stdout.count("(kept from before)") == 6 and
+       not os.path.exists(os.path.join(c.root, "study", "otherCode")))
+c.write("system/studyDict", study + peer.replace("name: C_F,", "name: Cf,"))
+bad = sphStudy()
+report(failures, f"a peer's score the study does not have is refused ({bad.stderr.strip()[-120:]})",
+       bad.returncode != 0 and "no score named 'Cf'" in bad.stderr)
+
 # a changed variant: refused, naming the record; nothing removed
 c.write("system/studyDict", study.replace("CFL: 0.4", "CFL: 0.3"))
 changed = sphStudy()
