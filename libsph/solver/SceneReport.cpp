@@ -110,11 +110,14 @@ void Simulation<D>::reportScene() const {
                 const auto v = set.vectors<D>(fields::velocity);
                 for (std::size_t i = 0; i < set.size(); ++i) V = std::max<Real>(V, v[i].norm());
             }
-    // the body's half-breadth: half its horizontal extent, or all of it from a symmetry plane
+    // the body's half-breadth: half its narrower horizontal extent (a hull's breadth, not its
+    // length), or all of it from a symmetry plane
     Real halfBreadth = 0;
     if (body >= 0)
-        for (int a = 0; a + 1 < D; ++a)
-            halfBreadth = std::max(halfBreadth, (box.max[a] - box.min[a] + dx) / (symmetry_.mirrors(a) ? 1 : 2));
+        for (int a = 0; a + 1 < D; ++a) {
+            const Real half = (box.max[a] - box.min[a] + dx) / (symmetry_.mirrors(a) ? 1 : 2);
+            halfBreadth = a == 0 ? half : std::min(halfBreadth, half);
+        }
     const Real L = body >= 0 ? halfBreadth : depth;
 
     std::printf("What the scene needs (sphSolve's estimates, etc/doc/method.md \"What a case needs\"):\n");
@@ -210,18 +213,22 @@ void Simulation<D>::reportScene() const {
         const Real keel = box.min[D - 1] - dx / 2, level = water.max[D - 1] + dx / 2;
         Vec<D> axis = (box.min + box.max) / 2;
         for (const auto& plane : symmetry_.planes()) axis[plane.axis] = plane.position;
+        // (the narrower horizontal half-width of the body's particles in a slab dx thick at that
+        // height: a ring's radius, a hull's half-breadth; half-open, so that of lattice layers,
+        // which lie on the slab's faces, the lower counts)
         auto halfWidth = [&](Real t) {
             const Real d = level - (keel - V * (t - t0));  // the keel's depth below the level at t
             if (d <= 0) return Real(0);
-            Real w = 0;
+            const Real eps = 1e-6 * dx;
+            Vec<D> w = Vec<D>::Zero();
             for (std::size_t i = 0; i < s.size(); ++i) {
-                const Real height = x[i][D - 1] - keel;
-                if (std::abs(height - d) > dx / 2) continue;
-                Real r2 = 0;
-                for (int a = 0; a + 1 < D; ++a) r2 += (x[i][a] - axis[a]) * (x[i][a] - axis[a]);
-                w = std::max(w, std::sqrt(r2) + dx / 2);
+                const Real above = x[i][D - 1] - keel - d;
+                if (above < -dx / 2 - eps || above >= dx / 2 - eps) continue;
+                for (int a = 0; a + 1 < D; ++a) w[a] = std::max(w[a], std::abs(x[i][a] - axis[a]) + dx / 2);
             }
-            return w;
+            Real narrowest = w[0];
+            for (int a = 1; a + 1 < D; ++a) narrowest = std::min(narrowest, w[a]);
+            return narrowest;
         };
         Real start = t0 + T / 4, end = control_.endTime;  // (sphSlamLoads' default window)
         const std::filesystem::path slamDict = case_.system("slamLoadsDict");

@@ -75,6 +75,21 @@ report(failures, f"wedge: the symmetry plane it uses, no other ({s.get('Symmetry
        s.get("Symmetry", "").startswith("used: x"))
 c.clean()
 
+# a hull from an STL file (lattice layers, two symmetry planes): its half-breadth, not its
+# half-length, and the wedge's half-width at 4 ms, 0.02 m / tan 30 deg = 0.0346 m, over dx 0.01
+# (the lattice layer below that height: about 3); lattice layers on the slab's faces once
+# gave none
+c = Case(bindir, srcdir, "hullEntry")
+subprocess.run(["/usr/bin/python3", os.path.join(c.root, "makeGeometry.py")], cwd=c.root, check=True,
+               capture_output=True)
+s = scene(c)
+breadth = number(r"half-breadth (\S+) m", s.get("Scene"))
+report(failures, f"hull: the half-breadth 0.23 m across, not the half-length 0.5 m ({breadth})",
+       abs(breadth - 0.23) < 0.02)
+n0 = number(r": (\S+) at t = 0.004 s", s.get("Resolution"))
+report(failures, f"hull: {n0} particles per half-width at 4 ms (3.46 geometric, lattice layers)", 2.5 <= n0 <= 3.5)
+c.clean()
+
 c = Case(bindir, srcdir, "hydrostaticTank")
 s = scene(c)
 report(failures, f"still tank: a free-surface flow, gravity drives it ({s.get('Gravity')})",
