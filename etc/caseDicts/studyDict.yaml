@@ -183,6 +183,14 @@ keys:
     range: "[0, inf)"
     default: 0
     doc: OpenMP threads of each run (0 - all; the runs are made one at a time)
+  keepStates:
+    type: bool
+    default: true
+    doc: >-
+      keep each run's particle states; false - a finished run's time folders (0/ included)
+      and .pvd series are removed once it is scored, its dictionaries, logs, postProcessing/
+      and record kept (a study of the wedge at dx 0.0025 m holds some 0.8 GB of states); a
+      run that sphSolve stopped keeps its states, to be looked at
   plots:
     type: bool
     default: true

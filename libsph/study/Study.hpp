@@ -66,6 +66,7 @@ struct StudyPlan {
     long threads = 0;
     bool slamLoads = false;  // a score reads sphSlamLoads' summary
     bool plots = true;
+    bool keepStates = true;  // false: a finished run's time folders and series are removed once scored
 };
 
 //- What one run gave; status: finished, failed (sphSolve stopped: a blow-up, a violated
@@ -95,6 +96,10 @@ std::string describeSettings(const std::vector<StudySetting>& settings);
 void makeRunCase(const std::filesystem::path& caseRoot, const std::filesystem::path& studyFolder,
                  const std::filesystem::path& dest, const std::vector<StudySetting>& settings,
                  const std::string& studyDictName);
+
+//- Remove a run case's particle states (its time folders, 0/ included, and .pvd series),
+//  keeping its dictionaries, logs, postProcessing/ and record
+void removeRunStates(const std::filesystem::path& runCase);
 
 //- Run the applications in a prepared run case; never throws for a failed run (the result says)
 StudyResult runStudyCase(const StudyPlan& plan, const std::filesystem::path& runCase);

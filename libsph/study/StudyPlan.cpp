@@ -76,6 +76,7 @@ StudyPlan readStudyPlan(const fs::path& caseRoot, const fs::path& studyDict) {
     plan.folder = caseRoot / folder;
     plan.threads = dict.integer("threads");
     plan.plots = dict.boolean("plots");
+    plan.keepStates = dict.boolean("keepStates");
     plan.postProcess = dict.wordList("postProcess");
 
     std::vector<Real> spacings;
@@ -250,6 +251,14 @@ bool isStable(const StudyPlan& plan, const StudyResult& r, const StudyResult& fi
         }
     }
     return true;
+}
+
+void removeRunStates(const fs::path& runCase) {
+    for (const auto& entry : fs::directory_iterator(runCase)) {
+        const std::string name = entry.path().filename().string();
+        if ((entry.is_directory() && isTimeFolder(name)) || entry.path().extension() == ".pvd")
+            fs::remove_all(entry.path());
+    }
 }
 
 void makeRunCase(const fs::path& caseRoot, const fs::path& studyFolder, const fs::path& dest,

@@ -145,6 +145,28 @@ report(failures, f"a table score without referenceValue refused: {r.stderr.strip
        r.returncode != 0 and "referenceValue" in r.stderr and not os.path.exists(os.path.join(c.root, "study")))
 c.clean()
 
+# keepStates false: a finished run's states are removed once scored, its record and tables kept
+c = Case(bindir, srcdir, "hydrostaticTank")
+c.edit("system/controlDict", "endTime", "0.2")
+c.edit("system/controlDict", "writeInterval", "0.1")
+c.write("system/studyDict", """spacings: [0.05]
+keepStates: false
+variants: [{name: default}]
+postProcess: ["/usr/bin/python3 pressureNoise.py ."]
+scores: [{type: table, name: noise, file: postProcessing/pressureNoise.csv, column: noise, referenceValue: 1.0e-3}]
+""")
+r = sphStudy()
+run = os.path.join(c.root, "study", "default-dx0.05")
+left = sorted(os.listdir(run)) if os.path.isdir(run) else []
+report(failures, f"keepStates false: the run scored, its states gone, its record and tables kept ({left})",
+       r.returncode == 0 and table().get("default-dx0.05", {}).get("status") == "finished" and
+       "studyResult.yaml" in left and "log.sphSolve" in left and "postProcessing" in left and
+       not any(f.endswith(".pvd") or f[0].isdigit() for f in left))
+again = sphStudy()
+report(failures, "keepStates false: the run is kept on a second sphStudy (its record)",
+       again.returncode == 0 and "(kept from before)" in again.stdout)
+c.clean()
+
 # every tutorial's study dictionaries (any file in system/ with a top-level variants key:
 # studyDict, stabilityDict, soundSpeedMapDict) are valid and their settings pass the schemas
 # (-dryRun), which makes no study folder

@@ -115,6 +115,7 @@ int main(int argc, char** argv) {
                 std::fflush(stdout);
                 r = sph::runStudyCase(plan, runCase);
                 sph::writeStudyResult(runCase, run, r);
+                if (!plan.keepStates && r.status == "finished") sph::removeRunStates(runCase);
             }
             std::string scores;
             for (const sph::StudyScore& s : plan.scores)
