@@ -178,11 +178,15 @@ definitions:
         keys:
           vertices: {type: vectorList, unit: m, required: true, doc: "vertices [[x, y], ...]"}
       wedge:
-        doc: symmetric wedge (2D), keel down, a triangle closed by a flat top
+        doc: >-
+          symmetric wedge, keel down, a triangle closed by a flat top (2D); in 3D a prismatic
+          wedge: that section in the (x, z) plane extruded along y over its length, with flat
+          ends (lattice particle layers)
         keys:
-          keel: {type: vector, unit: m, required: true, doc: keel point (lowest point)}
+          keel: {type: vector, unit: m, required: true, doc: "keel point (lowest point; in 3D the keel line's middle)"}
           breadth: {type: scalar, unit: m, range: "(0, inf)", required: true, doc: breadth at the top}
           deadrise: {type: scalar, unit: deg, range: "(0, 90)", required: true, doc: angle between each side and the horizontal}
+          length: {type: scalar, unit: m, range: "(0, inf)", optional: true, doc: "3D only (required there): the length along y"}
       cone:
         doc: "cone (3D) with a vertical axis, apex down, closed by a flat top at radius R"
         keys:

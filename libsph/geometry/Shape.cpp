@@ -6,6 +6,7 @@
 #include "geometry/Circle.hpp"
 #include "geometry/Cone.hpp"
 #include "geometry/Polygon.hpp"
+#include "geometry/Prism.hpp"
 #include "geometry/TriangulatedSurface.hpp"
 
 namespace sph {
@@ -54,7 +55,15 @@ std::unique_ptr<Shape<D>> makeShape(const Dictionary& entry, const std::filesyst
         shape = std::make_unique<Box<D>>(min, max);
     } else if (type == "circle") {
         shape = std::make_unique<Circle<D>>(entry.vector<D>("centre"), entry.scalar("radius"));
+    } else if (type == "wedge" && D == 3) {
+        if constexpr (D == 3) {
+            if (!entry.has("length")) entry.error("length", "a 3D wedge (a prism along y) needs its length");
+            shape = std::make_unique<Prism>(entry.vector<3>("keel"), entry.scalar("breadth"), entry.scalar("deadrise"),
+                                            entry.scalar("length"));
+        }
     } else if (type == "polygon" || type == "wedge") {
+        if (type == "wedge" && entry.has("length"))
+            entry.error("length", "a 2D wedge has no length (it is the section; length makes a 3D prism)");
         if constexpr (D == 2)
             shape = makePolygonal<D>(entry, type);
         else

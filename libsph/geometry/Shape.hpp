@@ -3,8 +3,9 @@
 //     A region of space in D dimensions, known by its signed distance (negative inside).
 //     Used to fill fluid regions, to build wall layers outside the tank and body layers
 //     inside a body. Shapes are made from a dictionary entry by makeShape; its 'type' picks
-//     one of the shapes: box, circle (a sphere in 3D), polygon and wedge (2D), cone (3D), stl (3D: a
-//     closed triangle mesh from a file, TriangulatedSurface.hpp).
+//     one of the shapes: box, circle (a sphere in 3D), polygon (2D), wedge (2D; in 3D a prism
+//     along y, Prism.hpp), cone (3D), stl (3D: a closed triangle mesh from a file,
+//     TriangulatedSurface.hpp).
 
 #include "core/Types.hpp"
 

@@ -1,11 +1,15 @@
 // Closed triangle meshes (STL and PLY): the files read back, the mesh checks (open,
 // non-manifold, inconsistent, inside out) with their counts, and the signed distance against
-// closed-form shapes at points near faces, edges and vertices, a sharp keel included.
+// closed-form shapes at points near faces, edges and vertices, a sharp keel included; the
+// built-in prismatic wedge against its mesh.
 
 #include "../TempCase.hpp"
 #include "core/Error.hpp"
 #include "geometry/Box.hpp"
+#include "dictionary/Dictionary.hpp"
 #include "geometry/Polygon.hpp"
+#include "geometry/Prism.hpp"
+#include "geometry/Shape.hpp"
 #include "geometry/TriangulatedSurface.hpp"
 #include "io/SurfaceFile.hpp"
 
@@ -286,4 +290,53 @@ TEST(triangulatedSurface, thinPartsAreFoundWhereTheSolidIsThinnerThanAsked) {
 
     const TriangulatedSurface sphere(sphereMesh(Vec<3>(0, 0, 0), 0.5, 3), "sphere");
     EXPECT_EQ(sphere.thinness(0.1).areaShare, 0);
+}
+
+// the built-in 3D wedge (a prism along y, Prism.hpp) against the mesh of the same prism, whose
+// distance is exact for a polyhedron: the faces, the keel line, the chines and the flat ends
+TEST(triangulatedSurface, builtInPrismaticWedgeMatchesItsMesh) {
+    const Vec<3> keel(0.1, 0.5, 0.2);
+    const Real length = 2.0;
+    const Prism wedge(keel, 0.6, 10, length);
+    // the mesh: the section in its own (x, y) extruded along z from 0; a prism point (x, y, z)
+    // is the mesh's (x, z, y - (keel y - length / 2))
+    const TriangulatedSurface mesh(prismMesh(wedgeVertices(Vec<2>(keel.x(), keel.z()), 0.6, 10), length), "wedge");
+    EXPECT_NEAR(wedge.volume(), mesh.volume(), 1e-12);
+    const BoundBox<3> b = wedge.bounds();
+    EXPECT_NEAR(b.min.y(), -0.5, 1e-15);
+    EXPECT_NEAR(b.max.y(), 1.5, 1e-15);
+    EXPECT_NEAR(b.min.z(), 0.2, 1e-15);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<Real> ux(-0.3, 0.5), uy(-0.7, 1.7), uz(0.15, 0.3);
+    for (int k = 0; k < 6000; ++k) {
+        const Vec<3> p(ux(rng), uy(rng), uz(rng));  // around the bottom and both ends
+        EXPECT_NEAR(wedge.signedDistance(p), mesh.signedDistance(Vec<3>(p.x(), p.z(), p.y() + 0.5)), 1e-12)
+            << p.transpose();
+    }
+    EXPECT_LT(wedge.signedDistance(Vec<3>(0.1, 1.49, 0.21)), 0);  // inside, near an end
+    EXPECT_GT(wedge.signedDistance(Vec<3>(0.1, 1.51, 0.21)), 0);  // past it
+}
+
+// the wedge entry: a prism in 3D with its length, a section in 2D without one
+TEST(triangulatedSurface, wedgeEntryNeedsItsLengthIn3DOnly) {
+    auto shape = [](const std::string& dimension, const std::string& wedge) {
+        const std::string text = "dimension: " + dimension + "\ndx: 0.05\nfluid:\n  - shape: {type: box, min: [0, 0" +
+                                 (dimension == "3" ? ", 0" : "") + "], max: [1, 1" + (dimension == "3" ? ", 1" : "") +
+                                 "]}\nbodies:\n  - name: w\n    shape: " + wedge + "\n";
+        return Dictionary::parse(text, "sphGenerateDict", "case/system/sphGenerateDict")
+            .list("bodies")[0]
+            .subDict("shape");
+    };
+    const auto prism = makeShape<3>(shape("3",
+                                          "{type: wedge, keel: [0.1, 0.5, 0.2], breadth: 0.6, deadrise: 10, "
+                                          "length: 2}"));
+    EXPECT_NEAR(prism->volume(), Prism(Vec<3>(0.1, 0.5, 0.2), 0.6, 10, 2).volume(), 1e-15);
+    try {
+        makeShape<3>(shape("3", "{type: wedge, keel: [0.1, 0.5, 0.2], breadth: 0.6, deadrise: 10}"));
+        ADD_FAILURE() << "a 3D wedge without its length was accepted";
+    } catch (const Error& e) { EXPECT_THAT(e.what(), HasSubstr("length")); }
+    try {
+        makeShape<2>(shape("2", "{type: wedge, keel: [0.1, 0.2], breadth: 0.6, deadrise: 10, length: 2}"));
+        ADD_FAILURE() << "a 2D wedge with a length was accepted";
+    } catch (const Error& e) { EXPECT_THAT(e.what(), HasSubstr("length")); }
 }
