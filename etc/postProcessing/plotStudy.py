@@ -30,6 +30,12 @@ def number(text):
         return float("nan")
 
 
+def draw_peer(ax, x, error, label):
+    """A peer's point: a labelled black diamond (errors below 1e-3 % drawn at it, as the runs')"""
+    ax.plot(x, max(error, 1e-3), "D", color="k", ms=7)
+    ax.annotate(label, (x, max(error, 1e-3)), fontsize=7, xytext=(-6, -10), textcoords="offset points", ha="right")
+
+
 def pareto(points):
     """The points (time, error) that no other point beats in both, sorted by time"""
     front, best = [], float("inf")
@@ -82,9 +88,7 @@ for score in names:
         e = abs(number(r[score + "_error_percent"]))
         if math.isfinite(e):
             dx = f", dx {r['dx']} m" if math.isfinite(number(r["dx"])) else ""
-            ax.plot(number(r["wallTime_s"]), max(e, 1e-3), "D", color="k", ms=7)
-            ax.annotate(f"{r['run']} (peer{dx})", (number(r["wallTime_s"]), max(e, 1e-3)), fontsize=7,
-                        xytext=(-6, -10), textcoords="offset points", ha="right")
+            draw_peer(ax, number(r["wallTime_s"]), e, f"{r['run']} (peer{dx})")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("wall time [s] (sphSolve; a peer's whole run)")
@@ -108,9 +112,7 @@ for score in names:
         for r in peers:
             e, d = abs(number(r[score + "_error_percent"])), number(r["dx"])
             if math.isfinite(e) and math.isfinite(d):
-                ax.plot(d, max(e, 1e-3), "D", color="k", ms=7)
-                ax.annotate(r["run"] + " (peer)", (d, max(e, 1e-3)), fontsize=7, xytext=(-6, -10),
-                            textcoords="offset points", ha="right")
+                draw_peer(ax, d, e, r["run"] + " (peer)")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("dx [m]")

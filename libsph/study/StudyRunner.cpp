@@ -82,6 +82,13 @@ std::string lastLine(const std::string& text) {
     return last;
 }
 
+//- Text as one CSV cell: commas and line breaks turned into ';'
+std::string csvCell(std::string text) {
+    for (char& c : text)
+        if (c == ',' || c == '\n') c = ';';
+    return text;
+}
+
 std::vector<std::string> splitComma(const std::string& line) {
     std::vector<std::string> fields;
     std::string field;
@@ -257,9 +264,12 @@ std::vector<Real> proposeSpacings(const fs::path& caseRoot, std::string& report)
             spacings.push_back(std::stod(v));
     }
     if (spacings.empty())
-        report =
-            "sphSolve's report proposes no spacings for this case: the suite's convergence data are those of a body "
-            "entering water (wedgeEntry), and this case has none entering at the start\n";
+        report = report.empty()
+                     ? "sphSolve's report proposes no spacings for this case: the suite's convergence data are those "
+                       "of a body entering water (wedgeEntry), and this case has none entering at the start\n"
+                     : report +
+                           "sphSolve's report proposes no spacings: the body is not yet in the water at the window's "
+                           "start (no particles per wetted half-width to scale)\n";
     return spacings;
 }
 
@@ -352,19 +362,11 @@ void writeStudyTable(const StudyPlan& plan, const std::vector<StudyResult>& resu
             put(ref);
             put(100 * (v / ref - 1));
         }
-        std::string message = r.message;
-        for (char& c : message)
-            if (c == ',' || c == '\n') c = ';';
-        out << "," << message << "\n";
+        out << "," << csvCell(r.message) << "\n";
     }
     // the peers: their scores against the references of the default run (or else the first that has one)
-    auto clean = [](std::string text) {
-        for (char& c : text)
-            if (c == ',' || c == '\n') c = ';';
-        return text;
-    };
     for (const StudyPeer& peer : plan.peers) {
-        out << clean(peer.name) << "," << clean(peer.name);
+        out << csvCell(peer.name) << "," << csvCell(peer.name);
         put(peer.dx > 0 ? peer.dx : NAN);
         out << ",0";
         if (plan.hasStability) out << ",,,,";
@@ -381,7 +383,7 @@ void writeStudyTable(const StudyPlan& plan, const std::vector<StudyResult>& resu
             put(ref);
             put(100 * (v / ref - 1));
         }
-        out << "," << clean(peer.source) << "\n";
+        out << "," << csvCell(peer.source) << "\n";
     }
     const fs::path temporary = file.string() + ".part";
     {

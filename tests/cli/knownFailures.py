@@ -17,7 +17,7 @@
 - the tensile instability: the lid-driven cavity without background pressure and without
   shifting (negative pressure in the vortex) pairs its particles up, where the tutorial's
   fixes (background pressure 3 rho U^2, shifting) keep them at their spacing.
-Figures: etc/doc/performance.md, "Stability maps". Usage: knownFailures.py <bin dir> <source dir>
+Figures: etc/doc/performance.md, "Stability maps" and "Known failures". Usage: knownFailures.py <bin dir> <source dir>
 """
 import csv
 import os
@@ -120,6 +120,7 @@ def run(tutorial, generate={}, control={}, schemes={}, properties={}):
 noise = {}
 for name, schemes in (("default", {}), ("noDiffusion", {"densityDiffusion": "{type: none}"})):
     c = run("hydrostaticTank", {"dx": 0.02}, {"endTime": 5, "writeInterval": 1}, {"hdx": 1.3, **schemes})
+    c.read(c.times()[-1][1])  # (the states pressureNoise.py reads are this run's: StaleResult otherwise)
     subprocess.run(["/usr/bin/python3", os.path.join(c.root, "pressureNoise.py"), c.root], check=True,
                    capture_output=True)
     table = os.path.join(c.root, "postProcessing", "pressureNoise.csv")
@@ -144,23 +145,27 @@ def closest_to_walls(c, width=4, height=4):
 
 
 noContact = "{type: adami, impact: none, backstop: none}"
-for kernel in ("wendlandC2", "cubicSpline"):
+
+
+def approaches(kernel, dx, end):
+    """closest_to_walls of the dam break with the kernel at the spacing to the end time, with the
+    default walls and without their contact: {walls: closest approach [dx]}"""
     approach = {}
     for walls in ("default", noContact):
         schemes = {"kernel": kernel} | ({} if walls == "default" else {"wallBoundary": walls})
-        c = run("damBreak", {"dx": 0.02}, {"endTime": 1.0, "writeInterval": 0.01}, schemes)
+        c = run("damBreak", {"dx": dx}, {"endTime": end, "writeInterval": 0.01}, schemes)
         approach[walls] = closest_to_walls(c)
         c.clean()
+    return approach
+
+
+for kernel in ("wendlandC2", "cubicSpline"):
+    approach = approaches(kernel, 0.02, 1.0)
     report(failures, f"dam break, {kernel}, no walls' contact: the run-up jet crosses the right wall by more "
            f"than a spacing ({approach[noContact]:.2f} dx)", approach[noContact] < -1)
     report(failures, f"dam break, {kernel}, the default walls: every fluid particle outside them "
            f"({approach['default']:.2f} dx)", approach["default"] > 0.03)
-approach = {}
-for walls in ("default", noContact):
-    schemes = {"kernel": "cubicSpline"} | ({} if walls == "default" else {"wallBoundary": walls})
-    c = run("damBreak", {"dx": 0.01}, {"endTime": 0.3, "writeInterval": 0.01}, schemes)
-    approach[walls] = closest_to_walls(c)
-    c.clean()
+approach = approaches("cubicSpline", 0.01, 0.3)
 report(failures, f"dam break, dx 0.01 m, cubic spline at h = 1.3 dx, no walls' contact: the collapsing "
        f"column's fluid enters the left wall by 0.3 s ({approach[noContact]:.2f} dx)", approach[noContact] < -0.1)
 report(failures, f"the same with the default walls: outside them ({approach['default']:.2f} dx)",

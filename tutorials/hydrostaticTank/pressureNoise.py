@@ -5,7 +5,7 @@ The particles' pressures below the surface layer (more than SURFACE spacings und
 highest fluid particle) are fitted by a hydrostatic line p = a + b y; the noise is the root
 mean square of the particles' departures from it over the fitted bottom pressure a (rho0 g H
 when the tank is at rest). A still tank with continuity density and no density diffusion
-shows its noise grow; the probes, which interpolate, smooth it away.
+shows its noise grow. A particle-level measure: probes interpolate over the kernel.
 Writes postProcessing/pressureNoise.csv (t, noise, largest speed in m/s) and prints the last row.
 Usage: pressureNoise.py [CASE] [--surface SURFACE]
 """
