@@ -24,6 +24,12 @@ struct ArtificialViscosity {
     Real pi(const Vec<D>& vIJ, const Vec<D>& rIJ, Real r2, Real rhoI, Real rhoJ, Real cIJ) const {
         return pi(vIJ.dot(rIJ), r2, rhoI, rhoJ, cIJ);
     }
+    //- mu_ij from v_ij . r_ij and r_ij^2 (0 for a pair that does not approach)
+    Real mu(Real vIJDotRIJ, Real r2) const { return h * std::min<Real>(vIJDotRIJ, 0) / (r2 + 0.01 * h * h); }
+    //- From mu_ij (the neighbour list's, computed by the density pass)
+    Real piOfMu(Real mu, Real rhoI, Real rhoJ, Real cIJ) const {
+        return 2 * mu * (-alpha * cIJ + beta * mu) / (rhoI + rhoJ);
+    }
     //- From v_ij . r_ij (the pair loops' scalar form)
     Real pi(Real vIJDotRIJ, Real r2, Real rhoI, Real rhoJ, Real cIJ) const {
         // without a branch on the sign (half the pairs approach: the branch was mispredicted

@@ -67,9 +67,9 @@ struct RatesInput {
 
 enum class ViscosityType { none, artificial, laminar, stress };
 
-//- The neighbours found by the density pass, kept with their kernel gradients for the
-//  acceleration pass of the same step (positions do not change in between): the second
-//  pass then neither searches cells nor evaluates the kernel. Fixed capacity per particle;
+//- The neighbours found by the density pass, kept with their kernel gradients (and mu_ij) for
+//  the acceleration pass of the same step (positions and velocities do not change in
+//  between): the second pass then neither searches cells nor evaluates the kernel. Fixed capacity per particle;
 //  a particle with more neighbours sets overflow and the pass is repeated with more room.
 template <int D>
 struct NeighbourList {
@@ -84,6 +84,10 @@ struct NeighbourList {
     using Stored = float;
     using StoredVec = Eigen::Matrix<Stored, D, 1>;
     std::vector<Stored> fluidGradW;
+    //- Each fluid pair's mu_ij = h min(v_ij . r_ij, 0) / (r_ij^2 + 0.01 h^2) (ArtificialViscosity.hpp),
+    //  in single precision as the gradients: positions and velocities do not change between the
+    //  two passes, so the acceleration pass takes it from here instead of gathering x_j and v_j
+    std::vector<Stored> fluidMu;
     std::vector<Real> solidGradW;
     bool overflow = false;
     //- Per fluid particle, computed at the start of each pass so that the pair loops do not
@@ -99,12 +103,14 @@ struct NeighbourList {
         fluidIndex.resize(n * capacity);
         solidIndex.resize(n * capacity);
         fluidGradW.resize(n * capacity * D);
+        fluidMu.resize(n * capacity);
         solidGradW.resize(n * capacity * D);
     }
     //- Record fluid neighbour j of particle i as its k-th (beyond capacity: counted only)
-    void addFluid(std::size_t i, std::size_t k, Label j, const Vec<D>& gradW) {
+    void addFluid(std::size_t i, std::size_t k, Label j, const Vec<D>& gradW, Real mu) {
         if (k >= capacity) return;
         fluidIndex[i * capacity + k] = static_cast<std::int32_t>(j);
+        fluidMu[i * capacity + k] = static_cast<Stored>(mu);
         Eigen::Map<StoredVec>(fluidGradW.data() + (i * capacity + k) * D) = gradW.template cast<Stored>();
     }
     //- Record particle j of solid set `solid` as the k-th solid neighbour of i
@@ -113,15 +119,18 @@ struct NeighbourList {
         solidIndex[i * capacity + k] = static_cast<std::int32_t>(j * 8 + solid);
         Eigen::Map<Vec<D>>(solidGradW.data() + (i * capacity + k) * D) = gradW;
     }
-    //- The fluid rows are padded to whole vectors of pairs (the vectorised loops then have no
-    //  scalar remainder): places [count, padded) hold the particle itself with a zero kernel
-    //  gradient, whose terms vanish exactly; the padding stops at the capacity
-    static constexpr std::size_t lanes = 16;
+    //- The fluid rows are padded to whole vectors of eight pairs (the pair loops run sixteen
+    //  pairs wide, then the last eight eight wide, with no scalar remainder; padded to sixteen,
+    //  a 2D row of about 20 pairs ran 32 lanes): places [count, padded) hold the particle itself
+    //  with a zero kernel gradient and mu, whose terms vanish exactly; the padding stops at the
+    //  capacity
+    static constexpr std::size_t lanes = 8;
     std::size_t padded(std::size_t count) const { return std::min((count + lanes - 1) / lanes * lanes, capacity); }
     //- Fill particle i's fluid row from place count to padded(count)
     void pad(std::size_t i, std::size_t count) {
         for (std::size_t k = std::min(count, capacity); k < padded(count); ++k) {
             fluidIndex[i * capacity + k] = static_cast<std::int32_t>(i);
+            fluidMu[i * capacity + k] = 0;
             for (int d = 0; d < D; ++d) fluidGradW[(i * capacity + k) * D + d] = 0;
         }
     }
@@ -254,6 +263,7 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
     list.volume.resize(f.n);
     Real* volume = list.volume.data();
     const Real *x = f.x, *v = f.v, *rho = f.rho;
+    const ArtificialViscosity artificial = in.artificial;  // (a local: the loop keeps it in registers)
     Real up[D];
     for (int d = 0; d < D; ++d) up[d] = in.up[d];
     bool overflow = false;
@@ -286,9 +296,10 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
             const std::size_t nfKept = std::min(nf, C), nfPadded = list.padded(nfKept);
             list.pad(i, nfKept);
             typename NeighbourList<D>::Stored* fluidGradW = list.fluidGradW.data() + i * C * D;
-            Real drho = 0;
-#pragma omp simd simdlen(16) reduction(+ : drho)
-            for (std::size_t k = 0; k < nfPadded; ++k) {
+            typename NeighbourList<D>::Stored* fluidMu = list.fluidMu.data() + i * C;
+            // pair k's rate, its kernel gradient stored: vectorised sixteen pairs wide, the rows'
+            // last eight (rows are padded to eight) eight wide
+            const auto pair = [&](std::size_t k) __attribute__((always_inline))->Real {
                 const std::size_t j = static_cast<std::size_t>(fluidRow[k]);
                 Real r[D], r2 = 0;
                 for (int d = 0; d < D; ++d) {
@@ -297,17 +308,25 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
                     r2 += r[d] * r[d];
                 }
                 const Real F = k < nfKept ? kernel.gradientFactor(std::sqrt(r2)) : Real(0);  // (0: the padding)
-                Real vDotGradW = 0, zIJ = 0;
+                Real vDotGradW = 0, zIJ = 0, vr = 0;
                 for (int d = 0; d < D; ++d) {
                     const Real gradW = F * r[d];
                     fluidGradW[k * D + d] = gradW;
                     vDotGradW += (vi[d] - v[j * D + d]) * gradW;
+                    vr += (vi[d] - v[j * D + d]) * r[d];
                     // the height difference only where the diffusion uses it (Fourtakas)
                     if constexpr (DT == DensityDiffusionType::fourtakas) zIJ += up[d] * r[d];
                 }
-                drho += ContinuityDensity::rate(rhoI, volume[j], vDotGradW) +
-                        diffusion.rate(rhoI, rho[j], volume[j], F, zIJ, hydrostatic);
-            }
+                fluidMu[k] = static_cast<typename NeighbourList<D>::Stored>(artificial.mu(vr, r2));
+                return ContinuityDensity::rate(rhoI, volume[j], vDotGradW) +
+                       diffusion.rate(rhoI, rho[j], volume[j], F, zIJ, hydrostatic);
+            };
+            const std::size_t n16 = nfPadded / 16 * 16;
+            Real drho = 0;
+#pragma omp simd simdlen(16) reduction(+ : drho)
+            for (std::size_t k = 0; k < n16; ++k) drho += pair(k);
+#pragma omp simd simdlen(8) reduction(+ : drho)
+            for (std::size_t k = n16; k < nfPadded; ++k) drho += pair(k);
             if constexpr (DT == DensityDiffusionType::antuono)
                 for (std::size_t k = 0; k < nfKept; ++k) {
                     const std::size_t j = static_cast<std::size_t>(fluidRow[k]);
@@ -426,7 +445,11 @@ void computeDensitySum(const RatesInput<D>& in, bool normalised, Real* density, 
             [&](Label j, const Vec<D>& rIJ, Real r, Real, const Vec<D>& gradW) {
                 const Real W = kernel.W(r);
                 sum.add(f.m[j], f.rho[j], W);
-                list.addFluid(i, nf++, j, gradW);
+                list.addFluid(
+                    i, nf++, j, gradW,
+                    in.artificial.mu(
+                        (Eigen::Map<const Vec<D>>(f.v + i * D) - Eigen::Map<const Vec<D>>(f.v + j * D)).dot(rIJ),
+                        rIJ.squaredNorm()));
                 if (shift) shift->addFluid(sums, f, f.v + i * D, f.rho[i], j, f.m[j] / f.rho[j], W, rIJ, gradW);
             },
             [&](const SolidNeighbours<D>& w, Label j, const Vec<D>& rIJ, Real r, Real, const Vec<D>& gradW) {
@@ -455,20 +478,16 @@ Real* inverseDensities(const FluidArrays<D>& f, const NeighbourList<D>& list) {
 
 //- The factor of grad_i W_ij between fluid particles i and j in the momentum and energy
 //  equations: the pressure-gradient factor s_ij, plus the artificial viscosity Pi_ij when
-//  it is on (VT artificial); xi, vi are particle i's position and velocity, inverseRho 1/rho
-//  of every fluid particle
+//  it is on (VT artificial) from the pair's mu_ij (the neighbour list's, as the acceleration
+//  pass takes it); inverseRho 1/rho of every fluid particle
 template <int D, PressureGradientForm PG, ViscosityType VT>
-inline Real fluidPairFactor(const RatesInput<D>& in, const Real* inverseRho, std::size_t i, std::size_t j,
-                            const Eigen::Map<const Vec<D>>& xi, const Eigen::Map<const Vec<D>>& vi) {
+inline Real fluidPairFactor(const RatesInput<D>& in, const Real* inverseRho, std::size_t i, std::size_t j, Real mu) {
     const FluidArrays<D>& f = in.fluid;
     Real s = PressureGradient<PG>::factorOfInverse(f.p[i], inverseRho[i], f.p[j], inverseRho[j]);
     if constexpr (VT == ViscosityType::artificial) {
         if (in.viscosity) {
-            Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
-            in.grid->minimumImage(rIJ);
             const Real cIJ = f.c ? 0.5 * (f.c[i] + f.c[j]) : in.artificial.c;
-            s += in.artificial.template pi<D>((vi - Eigen::Map<const Vec<D>>(f.v + j * D)).eval(), rIJ,
-                                              rIJ.squaredNorm(), f.rho[i], f.rho[j], cIJ);
+            s += in.artificial.piOfMu(mu, f.rho[i], f.rho[j], cIJ);
         }
     }
     return s;
@@ -563,32 +582,21 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
                 list.padded(static_cast<std::size_t>(list.fluidCount[i]));  // (terms of 0 past the count)
             const std::int32_t* row = list.fluidIndex.data() + i * C;
             const typename NeighbourList<D>::Stored* gradW = list.fluidGradW.data() + i * C * D;
-            const Real *x = f.x, *v = f.v, *rho = f.rho, *p = f.p, *m = f.m, *c = f.c;
+            const typename NeighbourList<D>::Stored* mu = list.fluidMu.data() + i * C;
+            const Real *v = f.v, *rho = f.rho, *p = f.p, *m = f.m, *c = f.c;
             const Real inverseRhoI = inverseRho[i], cI = Energy ? c[i] : in.artificial.c;
             const Real viscous = in.viscosity ? 1 : 0;  // (a factor, not a branch: the loop stays vectorised)
             const ArtificialViscosity artificial = in.artificial;
-            Real position[D], velocity[D], period[D], inversePeriod[D];  // (locals: loads the loop can hoist)
-            for (int d = 0; d < D; ++d) {
-                position[d] = xi[d], velocity[d] = vi[d];
-                period[d] = in.grid->length[d], inversePeriod[d] = in.grid->inverseLength[d];
-            }
-            Real a0 = 0, a1 = 0, a2 = 0;
-#pragma omp simd simdlen(16) reduction(+ : a0, a1, a2, de)
-            for (std::size_t k = 0; k < nf; ++k) {
+            Real velocity[D];  // (a local: loads the loop can hoist)
+            for (int d = 0; d < D; ++d) velocity[d] = vi[d];
+            // pair k's terms into the sums: sixteen pairs wide, the rows' last eight eight wide
+            const auto pair = [&](std::size_t k, Real & a0, Real & a1, Real & a2, Real & de)
+                __attribute__((always_inline)) {
                 const std::size_t j = static_cast<std::size_t>(row[k]);
                 Real s = PressureGradient<PG>::factorOfInverse(pI, inverseRhoI, p[j], inverseRho[j]);
                 Real vDotGradW = 0;
-                {
-                    Real vr = 0, r2 = 0;
-                    for (int d = 0; d < D; ++d) {
-                        Real r = position[d] - x[j * D + d];
-                        r -= period[d] * std::rint(r * inversePeriod[d]);  // (the nearest image; 0 if not periodic)
-                        vr += (velocity[d] - v[j * D + d]) * r;
-                        r2 += r * r;
-                    }
-                    const Real cIJ = Energy ? 0.5 * (cI + c[j]) : cI;
-                    s += viscous * artificial.pi(vr, r2, rhoI, rho[j], cIJ);
-                }
+                const Real cIJ = Energy ? 0.5 * (cI + c[j]) : cI;
+                s += viscous * artificial.piOfMu(mu[k], rhoI, rho[j], cIJ);  // (mu from the density pass)
                 if constexpr (Energy) {
                     for (int d = 0; d < D; ++d) vDotGradW += (velocity[d] - v[j * D + d]) * gradW[k * D + d];
                     de += 0.5 * m[j] * s * vDotGradW;
@@ -597,7 +605,13 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
                 a0 -= ms * gradW[k * D];
                 if constexpr (D > 1) a1 -= ms * gradW[k * D + 1];
                 if constexpr (D > 2) a2 -= ms * gradW[k * D + 2];
-            }
+            };
+            const std::size_t n16 = nf / 16 * 16;
+            Real a0 = 0, a1 = 0, a2 = 0;
+#pragma omp simd simdlen(16) reduction(+ : a0, a1, a2, de)
+            for (std::size_t k = 0; k < n16; ++k) pair(k, a0, a1, a2, de);
+#pragma omp simd simdlen(8) reduction(+ : a0, a1, a2, de)
+            for (std::size_t k = n16; k < nf; ++k) pair(k, a0, a1, a2, de);
             a[0] += a0;
             if constexpr (D > 1) a[1] += a1;
             if constexpr (D > 2) a[2] += a2;
@@ -606,7 +620,7 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
                 const std::size_t j = static_cast<std::size_t>(list.fluidIndex[i * C + k]);
                 const Vec<D> gradW = list.fluidGradient(i, k);
                 const Real rhoJ = f.rho[j];
-                const Real s = fluidPairFactor<D, PG, VT>(in, inverseRho, i, j, xi, vi);
+                const Real s = fluidPairFactor<D, PG, VT>(in, inverseRho, i, j, list.fluidMu[i * C + k]);
                 if constexpr (Energy) de += 0.5 * f.m[j] * s * (vi - Eigen::Map<const Vec<D>>(f.v + j * D)).dot(gradW);
                 if constexpr (VT == ViscosityType::laminar) {
                     Vec<D> rIJ = xi - Eigen::Map<const Vec<D>>(f.x + j * D);
@@ -666,12 +680,12 @@ void computeEnergyRateOf(const RatesInput<D>& in, const NeighbourList<D>& list, 
     const Real* inverseRho = inverseDensities(f, list);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < f.n; ++i) {
-        const Eigen::Map<const Vec<D>> xi(f.x + i * D), vi(f.v + i * D), wi(w + i * D);
+        const Eigen::Map<const Vec<D>> wi(w + i * D);
         Real r = 0;
         for (std::int32_t k = 0; k < list.fluidCount[i]; ++k) {
             const std::size_t j = static_cast<std::size_t>(list.fluidIndex[i * C + k]);
             const Vec<D> gradW = list.fluidGradient(i, k);
-            const Real s = fluidPairFactor<D, PG, VT>(in, inverseRho, i, j, xi, vi);
+            const Real s = fluidPairFactor<D, PG, VT>(in, inverseRho, i, j, list.fluidMu[i * C + k]);
             r += 0.5 * f.m[j] * s * (wi - Eigen::Map<const Vec<D>>(w + j * D)).dot(gradW);
         }
         out[i] = r;

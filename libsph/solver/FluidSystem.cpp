@@ -133,19 +133,20 @@ void FluidSystem<D>::buildCells(Real support) {
         solid.reorder(solidCells_[k].order());
     }
     if (solids_.size() > 8) fail(startPath_ + ": more than 8 wall and body sets");
-    // room for the neighbours of a particle compressed to densityRatio, with a margin
+    // room for the neighbours of a particle compressed by 20% (or to densityRatio, if less),
+    // with a margin; a particle with more makes the density pass grow the lists and run again
     const Real supportVolume = D == 1   ? 2 * support
                                : D == 2 ? M_PI * support * support
                                         : 4.0 / 3.0 * M_PI * support * support * support;
-    neighbours_.capacity =
-        static_cast<std::size_t>(std::ceil(control_.densityRatio * supportVolume / std::pow(dx_, D))) + 8;
+    const Real compression = std::min<Real>(control_.densityRatio, 1.2);
+    neighbours_.capacity = static_cast<std::size_t>(std::ceil(compression * supportVolume / std::pow(dx_, D))) + 8;
     {  // refuse a run the machine cannot hold, before the neighbour lists are allocated
         const ParticleSet& fluid = sets_[fluid_];
         std::size_t stateBytes = 0;
         for (const auto& s : sets_) stateBytes += s.bytes();
         const double need =
             double(fluid.size()) * neighbours_.capacity *
-                (2 * sizeof(std::int32_t) + D * (sizeof(typename NeighbourList<D>::Stored) + sizeof(Real))) +
+                (2 * sizeof(std::int32_t) + (D + 1) * sizeof(typename NeighbourList<D>::Stored) + D * sizeof(Real)) +
             4.0 * stateBytes;  // the state, its sort buffers, images and integrator copies
         const double have = availableMemoryBytes();
         if (need > have)

@@ -267,6 +267,65 @@ TEST(densityDiffusion, antuonoVanishesForAnyLinearDensity) {
 namespace {
 
 // The shift of every particle of L (neighbours from a density pass), coefficient 1 and
+// The acceleration pass's viscous term, whose mu_ij the density pass stored (in single
+// precision), against Monaghan's Pi_ij summed directly over the pairs: a compressing shear on
+// a jittered lattice, pressure zero so that the viscosity is all there is
+TEST(artificialViscosity, thePassSumsMonaghansTermOverThePairs) {
+    LatticeFluid L(24, 0.01, 1.3, WendlandC2::support);
+    std::vector<Real> jitter{0.13, -0.27, 0.31, -0.05, 0.22, -0.18, 0.07};
+    Real *px = L.set.data("position"), *pv = L.set.data("velocity");
+    for (std::size_t i = 0; i < L.set.size(); ++i) {
+        px[2 * i] += 0.2 * L.dx * jitter[i % 7], px[2 * i + 1] += 0.2 * L.dx * jitter[(3 * i + 1) % 7];
+        pv[2 * i] = -40 * px[2 * i] + 15 * px[2 * i + 1], pv[2 * i + 1] = 25 * px[2 * i] - 30 * px[2 * i + 1];
+        L.set.field("density").values[i] = 1000 + 7 * jitter[(5 * i + 2) % 7];
+    }
+    L.cells.build(L.grid, L.set.data("position"), L.set.size());  // (the cells of the moved particles)
+    L.set.reorder(L.cells.order());
+    const ArtificialViscosity av{0.1, 0.2, 30, L.h};
+    RatesInput<2> in = L.input();
+    in.viscosity = true;
+    in.artificial = av;
+    std::vector<Real> a(L.set.size() * 2);
+    test::acceleration<WendlandC2, PressureGradientForm::symmetric>(in, a.data());
+    const KernelAt<WendlandC2, 2> kernel(L.h);
+    const auto x = L.set.vectors<2>(fields::position), v = L.set.vectors<2>(fields::velocity);
+    const Real *m = L.set.data("mass"), *rho = L.set.data("density");
+    Real largest = 0, worst = 0;
+    for (std::size_t i = 0; i < L.set.size(); ++i) {
+        Vec<2> expected = Vec<2>::Zero();
+        for (std::size_t j = 0; j < L.set.size(); ++j) {
+            const Vec<2> r = x[i] - x[j];
+            if (j == i || r.squaredNorm() >= kernel.support2) continue;
+            const Vec<2> gradW = kernel.gradientFactor(r.norm()) * r;
+            expected -= m[j] * av.pi<2>((v[i] - v[j]).eval(), r, r.squaredNorm(), rho[i], rho[j]) * gradW;
+        }
+        largest = std::max(largest, expected.norm());
+        worst = std::max(worst, (Eigen::Map<const Vec<2>>(a.data() + 2 * i) - expected).norm());
+    }
+    EXPECT_GT(largest, 1.0);  // (the field does compress: a term to compare)
+    EXPECT_LT(worst, listRoundOff * largest);
+}
+
+// A neighbour list too small for the rows flags its overflow; grown (as the solver grows it)
+// the pass gives what a list with room gives, exactly
+TEST(neighbourList, anOverflowIsFlaggedAndTheGrownListGivesTheSameRates) {
+    LatticeFluid L(20, 0.01, 1.3, WendlandC2::support);
+    const RatesInput<2> in = L.input();
+    std::vector<Real> roomy(in.fluid.n), grown(in.fluid.n);
+    NeighbourList<2> list;
+    list.resize(in.fluid.n, 128);
+    computeDensityRate<2, WendlandC2, DensityDiffusionType::none>(in, {}, roomy.data(), list);
+    EXPECT_FALSE(list.overflow);
+    list.resize(in.fluid.n, 12);
+    computeDensityRate<2, WendlandC2, DensityDiffusionType::none>(in, {}, grown.data(), list);
+    EXPECT_TRUE(list.overflow);  // (20 neighbours a particle inside the lattice)
+    while (list.overflow) {
+        list.resize(in.fluid.n, list.capacity * 3 / 2 + 1);
+        computeDensityRate<2, WendlandC2, DensityDiffusionType::none>(in, {}, grown.data(), list);
+    }
+    for (std::size_t i = 0; i < in.fluid.n; ++i) EXPECT_EQ(grown[i], roomy[i]) << i;
+}
+
 // h U dt = hUdt, with the limit out of the way unless maxShift is given
 template <class K>
 std::vector<Real> shifts(LatticeFluid& L, Real hUdt, Real maxShift = 1e9, std::vector<Real>* divergence = nullptr) {
