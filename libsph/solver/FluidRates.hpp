@@ -95,6 +95,9 @@ struct NeighbourList {
     //  which take the list as it stands: scratch, hence mutable)
     std::vector<Real> volume;
     mutable std::vector<Real> inverseDensity;
+    //- p, 1/rho, rho and m of each fluid particle side by side (acceleration pass scratch): a
+    //  neighbour's four values from one cache line
+    mutable std::vector<Real> pairData;
 
     void resize(std::size_t n, std::size_t perParticle) {
         capacity = perParticle;
@@ -536,6 +539,13 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
     const FluidArrays<D>& f = in.fluid;
     const std::size_t C = list.capacity;
     Real* inverseRho = inverseDensities(f, list);
+    list.pairData.resize(4 * f.n);
+    Real* pairData = list.pairData.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < f.n; ++i) {
+        pairData[4 * i] = f.p[i], pairData[4 * i + 1] = inverseRho[i];
+        pairData[4 * i + 2] = f.rho[i], pairData[4 * i + 3] = f.m[i];
+    }
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < f.n; ++i) {
         const Eigen::Map<const Vec<D>> xi(f.x + i * D), vi(f.v + i * D);
@@ -583,7 +593,7 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             const std::int32_t* row = list.fluidIndex.data() + i * C;
             const typename NeighbourList<D>::Stored* gradW = list.fluidGradW.data() + i * C * D;
             const typename NeighbourList<D>::Stored* mu = list.fluidMu.data() + i * C;
-            const Real *v = f.v, *rho = f.rho, *p = f.p, *m = f.m, *c = f.c;
+            const Real *v = f.v, *c = f.c;
             const Real inverseRhoI = inverseRho[i], cI = Energy ? c[i] : in.artificial.c;
             const Real viscous = in.viscosity ? 1 : 0;  // (a factor, not a branch: the loop stays vectorised)
             const ArtificialViscosity artificial = in.artificial;
@@ -593,15 +603,16 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             const auto pair = [&](std::size_t k, Real & a0, Real & a1, Real & a2, Real & de)
                 __attribute__((always_inline)) {
                 const std::size_t j = static_cast<std::size_t>(row[k]);
-                Real s = PressureGradient<PG>::factorOfInverse(pI, inverseRhoI, p[j], inverseRho[j]);
+                const Real* q = pairData + 4 * j;  // p, 1/rho, rho, m
+                Real s = PressureGradient<PG>::factorOfInverse(pI, inverseRhoI, q[0], q[1]);
                 Real vDotGradW = 0;
                 const Real cIJ = Energy ? 0.5 * (cI + c[j]) : cI;
-                s += viscous * artificial.piOfMu(mu[k], rhoI, rho[j], cIJ);  // (mu from the density pass)
+                s += viscous * artificial.piOfMu(mu[k], rhoI, q[2], cIJ);  // (mu from the density pass)
                 if constexpr (Energy) {
                     for (int d = 0; d < D; ++d) vDotGradW += (velocity[d] - v[j * D + d]) * gradW[k * D + d];
-                    de += 0.5 * m[j] * s * vDotGradW;
+                    de += 0.5 * q[3] * s * vDotGradW;
                 }
-                const Real ms = m[j] * s;
+                const Real ms = q[3] * s;
                 a0 -= ms * gradW[k * D];
                 if constexpr (D > 1) a1 -= ms * gradW[k * D + 1];
                 if constexpr (D > 2) a2 -= ms * gradW[k * D + 2];
