@@ -91,7 +91,8 @@ private:
 //- Call f(begin, end) for the contiguous index ranges of the (2 reach + 1)^D cells around cell;
 //  periodic axes wrap (a row that wraps is split in two ranges)
 template <int D, class F>
-[[gnu::always_inline]] inline void forNeighbourRanges(const CellGrid<D>& grid, const std::vector<Label>& start, long cell, F&& f) {
+[[gnu::always_inline]] inline void forNeighbourRanges(const CellGrid<D>& grid, const std::vector<Label>& start,
+                                                      long cell, F&& f) {
     const auto k = grid.coordinates(cell);
     const long r = grid.reach;
     if (!grid.anyPeriodic) {  // the common case, without the wrapping logic
@@ -153,8 +154,8 @@ struct NeighbourRanges {
 };
 
 template <int D>
-[[gnu::always_inline]] inline void gatherNeighbourRanges(const CellGrid<D>& grid, const std::vector<Label>& start, long cell,
-                                  NeighbourRanges& out) {
+[[gnu::always_inline]] inline void gatherNeighbourRanges(const CellGrid<D>& grid, const std::vector<Label>& start,
+                                                         long cell, NeighbourRanges& out) {
     out.count = 0;
     forNeighbourRanges<D>(grid, start, cell, [&](Label begin, Label end) {
         if (begin == end) return;
