@@ -91,9 +91,10 @@ struct NeighbourList {
     std::vector<Real> solidGradW;
     bool overflow = false;
     //- Per fluid particle, computed at the start of each pass so that the pair loops do not
-    //  divide: the volume m/rho (density pass) and 1/rho (acceleration and energy passes,
-    //  which take the list as it stands: scratch, hence mutable)
-    std::vector<Real> volume;
+    //  divide: rho and the volume m/rho side by side (density pass: a neighbour's two from one
+    //  cache line) and 1/rho (acceleration and energy passes, which take the list as it
+    //  stands: scratch, hence mutable)
+    std::vector<Real> densityVolume;
     mutable std::vector<Real> inverseDensity;
     //- p, 1/rho, rho and m of each fluid particle side by side (acceleration pass scratch): a
     //  neighbour's four values from one cache line
@@ -213,12 +214,12 @@ struct ShiftSums {
     //  (the padding's zero gradient adds nothing), the remainder past a whole vector in lane 0
     template <bool Periodic, class KernelAt>
     void addFluidRow(ParticleShifting::Sums<D>& s, const CellGrid<D>& grid, const KernelAt& kernel,
-                     const FluidArrays<D>& f, const Real* volume, const Real* xi, const Real* vi, Real rhoI,
+                     const FluidArrays<D>& f, const Real* rhoV, const Real* xi, const Real* vi, Real rhoI,
                      const std::int32_t* row, const typename NeighbourList<D>::Stored* gradW,
                      std::size_t padded) const {
         constexpr int L = 8;
         ParticleShifting::Lanes<D, L> lanes;
-        const Real *x = f.x, *v = f.v, *rho = f.rho;
+        const Real *x = f.x, *v = f.v;
         const auto pair = [&](std::size_t k, std::size_t l) __attribute__((always_inline)) {
             const std::size_t j = static_cast<std::size_t>(row[k]);
             Real r[D], vJI[D], g[D], r2 = 0;
@@ -229,7 +230,7 @@ struct ShiftSums {
                 vJI[d] = v[j * D + d] - vi[d];
                 g[d] = gradW[k * D + d];
             }
-            shifting->add(lanes, l, volume[j], kernel.W(std::sqrt(r2)), r, g, vJI, rho[j] - rhoI);
+            shifting->add(lanes, l, rhoV[2 * j + 1], kernel.W(std::sqrt(r2)), r, g, vJI, rhoV[2 * j] - rhoI);
         };
         std::size_t k0 = 0;
         for (; k0 + L <= padded; k0 += L) {
@@ -263,8 +264,8 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
     const KernelAt<Kernel, D> kernel(in.h);
     const std::size_t C = list.capacity;
     if (shift) shift->sums->resize(f.n);
-    list.volume.resize(f.n);
-    Real* volume = list.volume.data();
+    list.densityVolume.resize(2 * f.n);
+    Real* rhoV = list.densityVolume.data();  // rho, m/rho
     const Real *x = f.x, *v = f.v, *rho = f.rho;
     const ArtificialViscosity artificial = in.artificial;  // (a local: the loop keeps it in registers)
     Real up[D];
@@ -273,7 +274,7 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
 #pragma omp parallel
     {
 #pragma omp for schedule(static)
-        for (std::size_t i = 0; i < f.n; ++i) volume[i] = f.m[i] / f.rho[i];
+        for (std::size_t i = 0; i < f.n; ++i) rhoV[2 * i] = f.rho[i], rhoV[2 * i + 1] = f.m[i] / f.rho[i];
         // the cell ranges of the fluid and of each solid set, kept in 3D while the particles (in
         // cell order) share a cell (25 rows a set; in 2D, 5 rows, keeping them did not pay:
         // etc/doc/performance.md)
@@ -321,8 +322,9 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
                     if constexpr (DT == DensityDiffusionType::fourtakas) zIJ += up[d] * r[d];
                 }
                 fluidMu[k] = static_cast<typename NeighbourList<D>::Stored>(artificial.mu(vr, r2));
-                return ContinuityDensity::rate(rhoI, volume[j], vDotGradW) +
-                       diffusion.rate(rhoI, rho[j], volume[j], F, zIJ, hydrostatic);
+                const Real rhoJ = rhoV[2 * j], volumeJ = rhoV[2 * j + 1];
+                return ContinuityDensity::rate(rhoI, volumeJ, vDotGradW) +
+                       diffusion.rate(rhoI, rhoJ, volumeJ, F, zIJ, hydrostatic);
             };
             const std::size_t n16 = nfPadded / 16 * 16;
             Real drho = 0;
@@ -334,8 +336,8 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
                 for (std::size_t k = 0; k < nfKept; ++k) {
                     const std::size_t j = static_cast<std::size_t>(fluidRow[k]);
                     const Vec<D> gradW = list.fluidGradient(i, k);
-                    drho += diffusion.template gradientCorrection<D>(in.densityGradient + i * D,
-                                                                     in.densityGradient + j * D, gradW, volume[j]);
+                    drho += diffusion.template gradientCorrection<D>(
+                        in.densityGradient + i * D, in.densityGradient + j * D, gradW, rhoV[2 * j + 1]);
                 }
             // the solids: each set's neighbours compacted after the previous set's
             std::int32_t* solidRow = list.solidIndex.data() + i * C;
@@ -373,7 +375,7 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
             densityRate[i] = drho;
             if (shift) {  // the shift sums over the same pairs (ShiftSums)
                 ParticleShifting::Sums<D> sums;
-                shift->template addFluidRow<Periodic>(sums, grid, kernel, f, volume, xi, vi, rhoI, fluidRow, fluidGradW,
+                shift->template addFluidRow<Periodic>(sums, grid, kernel, f, rhoV, xi, vi, rhoI, fluidRow, fluidGradW,
                                                       nfPadded);
                 for (std::size_t k = 0; k < std::min(ns, C); ++k) {
                     const SolidNeighbours<D>& w = in.solids[solidRow[k] % 8];

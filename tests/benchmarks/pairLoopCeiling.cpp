@@ -3,9 +3,10 @@
 //     continuity with Fourtakas's diffusion, the symmetric pressure gradient and Monaghan's
 //     viscosity) over a fixed lattice of fluid particles (jittered by up to 0.1 dx), each
 //     particle's neighbours found once, in lattice order. Each step runs the solver's two
-//     passes over them: the density pass (distance, kernel gradient kept in the row, the
-//     density rate) and the acceleration pass (from the kept gradients), in vectorised loops
-//     as the solver's, and nothing else: no cell search or compaction, no sort, no walls, no
+//     passes over them: the density pass (distance, kernel gradient and Monaghan's mu kept in
+//     the row, the density rate) and the acceleration pass (from the kept gradients and mu, a
+//     neighbour's p, 1/rho, rho and m side by side), in vectorised loops as the solver's
+//     (sixteen pairs wide, a row's last eight eight wide), and nothing else: no cell search or compaction, no sort, no walls, no
 //     integration. Its pairs/s is what the solver's pair loops could reach at best;
 //     damBreakBench's pairs/s over it is the fraction the solver reaches (etc/doc/performance.md).
 // Usage
@@ -39,9 +40,9 @@ constexpr std::size_t lanes = 8;  // rows padded to whole vectors, as the solver
 template <int D>
 struct Lattice {
     std::size_t n = 0, capacity = 0;
-    std::vector<Real> x, v, rho, p, m, volume, inverseRho;
+    std::vector<Real> x, v, rho, p, m, volume, inverseRho, pairData;
     std::vector<std::int32_t> count, row;
-    std::vector<float> gradW;
+    std::vector<float> gradW, mu;
 };
 
 // n^(1/D) particles a side at spacing dx, jittered; rows of the neighbours within the support
@@ -69,6 +70,7 @@ Lattice<D> makeLattice(std::size_t particles, Real dx, Real support) {
     for (int d = 0; d < D; ++d) offsets *= 2 * reach + 1;
     L.capacity = (static_cast<std::size_t>(offsets) + lanes - 1) / lanes * lanes;
     L.count.assign(L.n, 0), L.row.resize(L.n * L.capacity), L.gradW.assign(L.n * L.capacity * D, 0);
+    L.mu.assign(L.n * L.capacity, 0);
     for (std::size_t i = 0; i < L.n; ++i) {
         int c[3] = {0, 0, 0};
         std::size_t k = i;
@@ -102,35 +104,46 @@ std::size_t step(Lattice<D>& L, const sph::KernelAt<sph::WendlandC2, D>& kernel,
                  const sph::ArtificialViscosity& artificial, std::vector<Real>& drhoOut, std::vector<Real>& aOut) {
     const std::size_t C = L.capacity;
     const Real *x = L.x.data(), *v = L.v.data(), *rho = L.rho.data(), *p = L.p.data(), *m = L.m.data();
-    Real *volume = L.volume.data(), *inverseRho = L.inverseRho.data();
+    Real *volume = L.volume.data(), *inverseRho = L.inverseRho.data(), *pairData = L.pairData.data();
     std::size_t pairs = 0;
 #pragma omp parallel
     {
 #pragma omp for schedule(static)
-        for (std::size_t i = 0; i < L.n; ++i) volume[i] = m[i] / rho[i], inverseRho[i] = 1 / rho[i];
+        for (std::size_t i = 0; i < L.n; ++i) {
+            volume[i] = m[i] / rho[i], inverseRho[i] = 1 / rho[i];
+            pairData[4 * i] = p[i], pairData[4 * i + 1] = inverseRho[i], pairData[4 * i + 2] = rho[i];
+            pairData[4 * i + 3] = m[i];
+        }
 #pragma omp for schedule(static) reduction(+ : pairs)
         for (std::size_t i = 0; i < L.n; ++i) {  // the density pass
             const std::size_t nf = static_cast<std::size_t>(L.count[i]), padded = (nf + lanes - 1) / lanes * lanes;
             const std::int32_t* row = L.row.data() + i * C;
             float* gradW = L.gradW.data() + i * C * D;
+            float* mu = L.mu.data() + i * C;
             const Real *xi = x + i * D, *vi = v + i * D, rhoI = rho[i];
             const auto hydrostatic = diffusion.local(rhoI);
-            Real drho = 0;
-#pragma omp simd reduction(+ : drho)
-            for (std::size_t k = 0; k < padded; ++k) {
+            const auto pair = [&](std::size_t k) __attribute__((always_inline))->Real {
                 const std::size_t j = static_cast<std::size_t>(row[k]);
                 Real r[D], r2 = 0;
                 for (int d = 0; d < D; ++d) r[d] = xi[d] - x[j * D + d], r2 += r[d] * r[d];
                 const Real F = k < nf ? kernel.gradientFactor(std::sqrt(r2)) : Real(0);
-                Real vDotGradW = 0, zIJ = r[D - 1];
+                Real vDotGradW = 0, zIJ = r[D - 1], vr = 0;
                 for (int d = 0; d < D; ++d) {
                     const Real g = F * r[d];
                     gradW[k * D + d] = static_cast<float>(g);
                     vDotGradW += (vi[d] - v[j * D + d]) * g;
+                    vr += (vi[d] - v[j * D + d]) * r[d];
                 }
-                drho += sph::ContinuityDensity::rate(rhoI, volume[j], vDotGradW) +
-                        diffusion.rate(rhoI, rho[j], volume[j], F, zIJ, hydrostatic);
-            }
+                mu[k] = static_cast<float>(artificial.mu(vr, r2));
+                return sph::ContinuityDensity::rate(rhoI, volume[j], vDotGradW) +
+                       diffusion.rate(rhoI, rho[j], volume[j], F, zIJ, hydrostatic);
+            };
+            const std::size_t n16 = padded / 16 * 16;
+            Real drho = 0;
+#pragma omp simd simdlen(16) reduction(+ : drho)
+            for (std::size_t k = 0; k < n16; ++k) drho += pair(k);
+#pragma omp simd simdlen(8) reduction(+ : drho)
+            for (std::size_t k = n16; k < padded; ++k) drho += pair(k);
             drhoOut[i] = drho;
             pairs += nf;
         }
@@ -139,26 +152,24 @@ std::size_t step(Lattice<D>& L, const sph::KernelAt<sph::WendlandC2, D>& kernel,
             const std::size_t padded = (static_cast<std::size_t>(L.count[i]) + lanes - 1) / lanes * lanes;
             const std::int32_t* row = L.row.data() + i * C;
             const float* gradW = L.gradW.data() + i * C * D;
+            const float* mu = L.mu.data() + i * C;
             const Real pI = p[i], rhoI = rho[i], inverseRhoI = inverseRho[i], c = artificial.c;
-            Real position[D], velocity[D];
-            for (int d = 0; d < D; ++d) position[d] = x[i * D + d], velocity[d] = v[i * D + d];
-            Real a0 = 0, a1 = 0, a2 = 0;
-#pragma omp simd reduction(+ : a0, a1, a2)
-            for (std::size_t k = 0; k < padded; ++k) {
-                const std::size_t j = static_cast<std::size_t>(row[k]);
-                Real vr = 0, r2 = 0;
-                for (int d = 0; d < D; ++d) {
-                    const Real r = position[d] - x[j * D + d];
-                    vr += (velocity[d] - v[j * D + d]) * r, r2 += r * r;
-                }
+            const auto pair = [&](std::size_t k, Real & a0, Real & a1, Real & a2) __attribute__((always_inline)) {
+                const Real* q = pairData + 4 * static_cast<std::size_t>(row[k]);  // p, 1/rho, rho, m
                 const Real s = sph::PressureGradient<sph::PressureGradientForm::symmetric>::factorOfInverse(
-                                   pI, inverseRhoI, p[j], inverseRho[j]) +
-                               artificial.pi(vr, r2, rhoI, rho[j], c);
-                const Real ms = m[j] * s;
+                                   pI, inverseRhoI, q[0], q[1]) +
+                               artificial.piOfMu(mu[k], rhoI, q[2], c);
+                const Real ms = q[3] * s;
                 a0 -= ms * gradW[k * D];
                 if constexpr (D > 1) a1 -= ms * gradW[k * D + 1];
                 if constexpr (D > 2) a2 -= ms * gradW[k * D + 2];
-            }
+            };
+            const std::size_t n16 = padded / 16 * 16;
+            Real a0 = 0, a1 = 0, a2 = 0;
+#pragma omp simd simdlen(16) reduction(+ : a0, a1, a2)
+            for (std::size_t k = 0; k < n16; ++k) pair(k, a0, a1, a2);
+#pragma omp simd simdlen(8) reduction(+ : a0, a1, a2)
+            for (std::size_t k = n16; k < padded; ++k) pair(k, a0, a1, a2);
             aOut[i * D] = a0;
             if constexpr (D > 1) aOut[i * D + 1] = a1;
             if constexpr (D > 2) aOut[i * D + 2] = a2;
@@ -172,7 +183,7 @@ void run(std::size_t particles, Real hdx, int steps, const std::vector<int>& thr
     const Real dx = 0.01, h = hdx * dx, c0 = 34.31;
     const sph::KernelAt<sph::WendlandC2, D> kernel(h);
     Lattice<D> L = makeLattice<D>(particles, dx, kernel.support);
-    L.volume.resize(L.n), L.inverseRho.resize(L.n);
+    L.volume.resize(L.n), L.inverseRho.resize(L.n), L.pairData.resize(4 * L.n);
     sph::DensityDiffusion<sph::DensityDiffusionType::fourtakas> diffusion;
     diffusion.coefficient = 0.1 * h * c0, diffusion.g = 9.81, diffusion.B = 1000 * c0 * c0 / 7;
     sph::ArtificialViscosity artificial;
