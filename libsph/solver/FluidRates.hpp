@@ -69,8 +69,9 @@ enum class ViscosityType { none, artificial, laminar, stress };
 
 //- The neighbours found by the density pass, kept with their kernel gradients (and mu_ij) for
 //  the acceleration pass of the same step (positions and velocities do not change in
-//  between): the second pass then neither searches cells nor evaluates the kernel. Fixed capacity per particle;
-//  a particle with more neighbours sets overflow and the pass is repeated with more room.
+//  between): the second pass then neither searches cells nor evaluates the kernel. Fixed
+//  capacity per particle; a particle with more neighbours sets overflow and the pass is
+//  repeated with more room.
 template <int D>
 struct NeighbourList {
     std::size_t capacity = 0;
