@@ -14,6 +14,7 @@
 #include "boundaries/WallImpact.hpp"
 #include "kernels/Kernels.hpp"
 #include "neighbours/CompactWithin.hpp"
+#include "neighbours/PaddedRow.hpp"
 #include "physics/ArtificialViscosity.hpp"
 #include "physics/ContinuityDensity.hpp"
 #include "physics/DensityDiffusion.hpp"
@@ -130,6 +131,9 @@ struct NeighbourList {
     //  with a zero kernel gradient and mu, whose terms vanish exactly; the padding stops at the
     //  capacity
     static constexpr std::size_t lanes = 8;
+    //- Memory of one place of a particle's rows: fluid and solid index, the fluid pair's
+    //  gradient and mu, the solid pair's gradient
+    static constexpr std::size_t bytesPerPlace = 2 * sizeof(std::int32_t) + (D + 1) * sizeof(Stored) + D * sizeof(Real);
     std::size_t padded(std::size_t count) const { return std::min((count + lanes - 1) / lanes * lanes, capacity); }
     //- Fill particle i's fluid row from place count to padded(count)
     void pad(std::size_t i, std::size_t count) {
@@ -302,8 +306,7 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
             list.pad(i, nfKept);
             typename NeighbourList<D>::Stored* fluidGradW = list.fluidGradW.data() + i * C * D;
             typename NeighbourList<D>::Stored* fluidMu = list.fluidMu.data() + i * C;
-            // pair k's rate, its kernel gradient stored: vectorised sixteen pairs wide, the rows'
-            // last eight (rows are padded to eight) eight wide
+            // pair k's rate, its kernel gradient and mu stored (PaddedRow.hpp: vectorised)
             const auto pair = [&](std::size_t k) __attribute__((always_inline))->Real {
                 const std::size_t j = static_cast<std::size_t>(fluidRow[k]);
                 Real r[D], r2 = 0;
@@ -327,12 +330,7 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
                 return ContinuityDensity::rate(rhoI, volumeJ, vDotGradW) +
                        diffusion.rate(rhoI, rhoJ, volumeJ, F, zIJ, hydrostatic);
             };
-            const std::size_t n16 = nfPadded / 16 * 16;
-            Real drho = 0;
-#pragma omp simd simdlen(16) reduction(+ : drho)
-            for (std::size_t k = 0; k < n16; ++k) drho += pair(k);
-#pragma omp simd simdlen(8) reduction(+ : drho)
-            for (std::size_t k = n16; k < nfPadded; ++k) drho += pair(k);
+            Real drho = sumOverPaddedRow(nfPadded, pair);
             if constexpr (DT == DensityDiffusionType::antuono)
                 for (std::size_t k = 0; k < nfKept; ++k) {
                     const std::size_t j = static_cast<std::size_t>(fluidRow[k]);
@@ -542,12 +540,15 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
     const FluidArrays<D>& f = in.fluid;
     const std::size_t C = list.capacity;
     Real* inverseRho = inverseDensities(f, list);
-    list.pairData.resize(4 * f.n);
-    Real* pairData = list.pairData.data();
+    Real* pairData = nullptr;  // (the vectorised fluid loop's: artificial viscosity)
+    if constexpr (VT == ViscosityType::artificial) {
+        list.pairData.resize(4 * f.n);
+        pairData = list.pairData.data();
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < f.n; ++i) {
-        pairData[4 * i] = f.p[i], pairData[4 * i + 1] = inverseRho[i];
-        pairData[4 * i + 2] = f.rho[i], pairData[4 * i + 3] = f.m[i];
+        for (std::size_t i = 0; i < f.n; ++i) {
+            pairData[4 * i] = f.p[i], pairData[4 * i + 1] = inverseRho[i];
+            pairData[4 * i + 2] = f.rho[i], pairData[4 * i + 3] = f.m[i];
+        }
     }
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < f.n; ++i) {

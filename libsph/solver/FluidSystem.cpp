@@ -144,10 +144,8 @@ void FluidSystem<D>::buildCells(Real support) {
         const ParticleSet& fluid = sets_[fluid_];
         std::size_t stateBytes = 0;
         for (const auto& s : sets_) stateBytes += s.bytes();
-        const double need =
-            double(fluid.size()) * neighbours_.capacity *
-                (2 * sizeof(std::int32_t) + (D + 1) * sizeof(typename NeighbourList<D>::Stored) + D * sizeof(Real)) +
-            4.0 * stateBytes;  // the state, its sort buffers, images and integrator copies
+        const double need = double(fluid.size()) * neighbours_.capacity * NeighbourList<D>::bytesPerPlace +
+                            4.0 * stateBytes;  // the state, its sort buffers, images and integrator copies
         const double have = availableMemoryBytes();
         if (need > have)
             fail(startPath_ + ": " + std::to_string(fluid.size()) + " fluid particles need about " + formatBytes(need) +

@@ -14,6 +14,7 @@
 
 #include "kernels/Kernels.hpp"
 #include "kernels/WendlandC2.hpp"
+#include "neighbours/PaddedRow.hpp"
 #include "physics/ArtificialViscosity.hpp"
 #include "physics/ContinuityDensity.hpp"
 #include "physics/DensityDiffusion.hpp"
@@ -138,13 +139,7 @@ std::size_t step(Lattice<D>& L, const sph::KernelAt<sph::WendlandC2, D>& kernel,
                 return sph::ContinuityDensity::rate(rhoI, volume[j], vDotGradW) +
                        diffusion.rate(rhoI, rho[j], volume[j], F, zIJ, hydrostatic);
             };
-            const std::size_t n16 = padded / 16 * 16;
-            Real drho = 0;
-#pragma omp simd simdlen(16) reduction(+ : drho)
-            for (std::size_t k = 0; k < n16; ++k) drho += pair(k);
-#pragma omp simd simdlen(8) reduction(+ : drho)
-            for (std::size_t k = n16; k < padded; ++k) drho += pair(k);
-            drhoOut[i] = drho;
+            drhoOut[i] = sph::sumOverPaddedRow(padded, pair);
             pairs += nf;
         }
 #pragma omp for schedule(static)
