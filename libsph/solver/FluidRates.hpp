@@ -26,8 +26,10 @@
 
 #include <Eigen/LU>
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace sph {
@@ -102,8 +104,9 @@ struct NeighbourList {
     //  neighbour's four values from one cache line
     mutable std::vector<Real> pairData;
 
+    //- Room for perParticle neighbours, rounded up to whole vectors of eight (below)
     void resize(std::size_t n, std::size_t perParticle) {
-        capacity = perParticle;
+        capacity = wholeVectors(perParticle);
         fluidCount.assign(n, 0);
         solidCount.assign(n, 0);
         fluidIndex.resize(n * capacity);
@@ -128,13 +131,14 @@ struct NeighbourList {
     //- The fluid rows are padded to whole vectors of eight pairs (the pair loops run sixteen
     //  pairs wide, then the last eight eight wide, with no scalar remainder; padded to sixteen,
     //  a 2D row of about 20 pairs ran 32 lanes): places [count, padded) hold the particle itself
-    //  with a zero kernel gradient and mu, whose terms vanish exactly; the padding stops at the
-    //  capacity
+    //  with a zero kernel gradient and mu, whose terms vanish exactly. The capacity is a whole
+    //  number of vectors, so a full row is padded too
     static constexpr std::size_t lanes = 8;
+    static std::size_t wholeVectors(std::size_t places) { return (places + lanes - 1) / lanes * lanes; }
     //- Memory of one place of a particle's rows: fluid and solid index, the fluid pair's
     //  gradient and mu, the solid pair's gradient
     static constexpr std::size_t bytesPerPlace = 2 * sizeof(std::int32_t) + (D + 1) * sizeof(Stored) + D * sizeof(Real);
-    std::size_t padded(std::size_t count) const { return std::min((count + lanes - 1) / lanes * lanes, capacity); }
+    std::size_t padded(std::size_t count) const { return std::min(wholeVectors(count), capacity); }
     //- Fill particle i's fluid row from place count to padded(count)
     void pad(std::size_t i, std::size_t count) {
         for (std::size_t k = std::min(count, capacity); k < padded(count); ++k) {
@@ -198,8 +202,9 @@ template <int D, class Kernel, class FluidPair, class SolidPair>
 //- Where particle shifting is on, the density pass also gathers each particle's shift sums
 //  (ParticleShifting.hpp) over the same pairs, at the positions of the step's end (the drift
 //  is done) and with the velocities and densities the pass sees; computeShift turns them
-//  into the shift at the step's end. A pass of its own over the recorded neighbours cost
-//  more than the acceleration pass (gathers, minimum image, square root and kernel again).
+//  into the shift at the step's end. The fluid pairs' sums are taken in the density pass's
+//  pair loop itself (a loop of their own after it gathered x_j, v_j, rho_j and V_j and took
+//  the square root again: a fifth of the wedge tutorial's run).
 template <int D>
 struct ShiftSums {
     const ParticleShifting* shifting;
@@ -213,37 +218,6 @@ struct ShiftSums {
         const Vec<D> vJI = Eigen::Map<const Vec<D>>(f.v + j * D) - Eigen::Map<const Vec<D>>(vi);
         const Real rhoJI = f.rho[j] - rhoI;
         ParticleShifting::addDifferences<D>(s, volumeJ, gradW, &vJI, &rhoJI);
-    }
-    //- The fluid neighbours of a particle at xi (velocity vi, density rhoI): its row's padded
-    //  places [0, padded) with their kernel gradients, eight at a time in a vectorised loop
-    //  (the padding's zero gradient adds nothing), the remainder past a whole vector in lane 0
-    template <bool Periodic, class KernelAt>
-    void addFluidRow(ParticleShifting::Sums<D>& s, const CellGrid<D>& grid, const KernelAt& kernel,
-                     const FluidArrays<D>& f, const Real* rhoV, const Real* xi, const Real* vi, Real rhoI,
-                     const std::int32_t* row, const typename NeighbourList<D>::Stored* gradW,
-                     std::size_t padded) const {
-        constexpr int L = 8;
-        ParticleShifting::Lanes<D, L> lanes;
-        const Real *x = f.x, *v = f.v;
-        const auto pair = [&](std::size_t k, std::size_t l) __attribute__((always_inline)) {
-            const std::size_t j = static_cast<std::size_t>(row[k]);
-            Real r[D], vJI[D], g[D], r2 = 0;
-            for (int d = 0; d < D; ++d) {
-                r[d] = xi[d] - x[j * D + d];
-                if constexpr (Periodic) r[d] = grid.nearestImage(d, r[d]);
-                r2 += r[d] * r[d];
-                vJI[d] = v[j * D + d] - vi[d];
-                g[d] = gradW[k * D + d];
-            }
-            shifting->add(lanes, l, rhoV[2 * j + 1], kernel.W(std::sqrt(r2)), r, g, vJI, rhoV[2 * j] - rhoI);
-        };
-        std::size_t k0 = 0;
-        for (; k0 + L <= padded; k0 += L) {
-#pragma omp simd simdlen(8)
-            for (std::size_t l = 0; l < L; ++l) pair(k0 + l, l);
-        }
-        for (std::size_t k = k0; k < padded; ++k) pair(k, 0);
-        lanes.addTo(s);
     }
     //- Solid neighbour j: it holds the particle off the wall; a no-slip one drags the velocity
     void addSolid(ParticleShifting::Sums<D>& s, const SolidNeighbours<D>& w, const Real* vi, std::size_t j, Real W,
@@ -272,7 +246,8 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
     list.densityVolume.resize(2 * f.n);
     Real* rhoV = list.densityVolume.data();  // rho, m/rho
     const Real *x = f.x, *v = f.v, *rho = f.rho;
-    const ArtificialViscosity artificial = in.artificial;  // (a local: the loop keeps it in registers)
+    const ArtificialViscosity artificial = in.artificial;  // (locals: the loop keeps them in registers)
+    const ParticleShifting shifting = shift ? *shift->shifting : ParticleShifting();
     Real up[D];
     for (int d = 0; d < D; ++d) up[d] = in.up[d];
     bool overflow = false;
@@ -306,8 +281,10 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
             list.pad(i, nfKept);
             typename NeighbourList<D>::Stored* fluidGradW = list.fluidGradW.data() + i * C * D;
             typename NeighbourList<D>::Stored* fluidMu = list.fluidMu.data() + i * C;
-            // pair k's rate, its kernel gradient and mu stored (PaddedRow.hpp: vectorised)
-            const auto pair = [&](std::size_t k) __attribute__((always_inline))->Real {
+            // pair k's rate, its kernel gradient and mu stored; given shift lanes (not noLanes),
+            // the pair's shift sums added into their lane l (ShiftSums; g the gradient as stored)
+            constexpr std::nullptr_t* noLanes = nullptr;
+            const auto pair = [&](std::size_t k, auto* lanes, std::size_t l) __attribute__((always_inline))->Real {
                 const std::size_t j = static_cast<std::size_t>(fluidRow[k]);
                 Real r[D], r2 = 0;
                 for (int d = 0; d < D; ++d) {
@@ -315,22 +292,39 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
                     if constexpr (Periodic) r[d] = grid.nearestImage(d, r[d]);
                     r2 += r[d] * r[d];
                 }
-                const Real F = k < nfKept ? kernel.gradientFactor(std::sqrt(r2)) : Real(0);  // (0: the padding)
-                Real vDotGradW = 0, zIJ = 0, vr = 0;
+                const Real rLength = std::sqrt(r2), factor = kernel.gradientFactor(rLength);
+                const Real F = k < nfKept ? factor : Real(0);  // (0: the padding; a select, not a branch)
+                Real vDotGradW = 0, zIJ = 0, vr = 0, g[D], vJI[D];
                 for (int d = 0; d < D; ++d) {
                     const Real gradW = F * r[d];
-                    fluidGradW[k * D + d] = gradW;
-                    vDotGradW += (vi[d] - v[j * D + d]) * gradW;
-                    vr += (vi[d] - v[j * D + d]) * r[d];
+                    const auto stored = static_cast<typename NeighbourList<D>::Stored>(gradW);
+                    fluidGradW[k * D + d] = stored;
+                    g[d] = stored;
+                    vJI[d] = v[j * D + d] - vi[d];
+                    vDotGradW -= vJI[d] * gradW;
+                    vr -= vJI[d] * r[d];
                     // the height difference only where the diffusion uses it (Fourtakas)
                     if constexpr (DT == DensityDiffusionType::fourtakas) zIJ += up[d] * r[d];
                 }
                 fluidMu[k] = static_cast<typename NeighbourList<D>::Stored>(artificial.mu(vr, r2));
                 const Real rhoJ = rhoV[2 * j], volumeJ = rhoV[2 * j + 1];
+                if constexpr (!std::is_same_v<decltype(lanes), std::nullptr_t*>)
+                    shifting.add(*lanes, l, volumeJ, kernel.W(rLength), r, g, vJI, rhoJ - rhoI);
                 return ContinuityDensity::rate(rhoI, volumeJ, vDotGradW) +
                        diffusion.rate(rhoI, rhoJ, volumeJ, F, zIJ, hydrostatic);
             };
-            Real drho = sumOverPaddedRow(nfPadded, pair);
+            Real drho;
+            ParticleShifting::Sums<D> shiftSums;
+            if (!shift) {
+                drho = sumOverPaddedRow(
+                    nfPadded, [&](std::size_t k) __attribute__((always_inline)) { return pair(k, noLanes, 0); });
+            } else {
+                ParticleShifting::Lanes<D, 16> lanes;
+                drho = sumOverPaddedRowByLane(
+                    nfPadded, [&](std::size_t k, std::size_t l)
+                                  __attribute__((always_inline)) { return pair(k, &lanes, l); });
+                lanes.addTo(shiftSums);
+            }
             if constexpr (DT == DensityDiffusionType::antuono)
                 for (std::size_t k = 0; k < nfKept; ++k) {
                     const std::size_t j = static_cast<std::size_t>(fluidRow[k]);
@@ -372,19 +366,16 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
                 }
             }
             densityRate[i] = drho;
-            if (shift) {  // the shift sums over the same pairs (ShiftSums)
-                ParticleShifting::Sums<D> sums;
-                shift->template addFluidRow<Periodic>(sums, grid, kernel, f, rhoV, xi, vi, rhoI, fluidRow, fluidGradW,
-                                                      nfPadded);
+            if (shift) {  // the solid pairs' shift sums
                 for (std::size_t k = 0; k < std::min(ns, C); ++k) {
                     const SolidNeighbours<D>& w = in.solids[solidRow[k] % 8];
                     const std::size_t j = static_cast<std::size_t>(solidRow[k] / 8);
                     Vec<D> rIJ = Eigen::Map<const Vec<D>>(xi) - Eigen::Map<const Vec<D>>(w.x + j * D);
                     grid.minimumImage(rIJ);
                     const Vec<D> gradW = list.solidGradient(i, k);
-                    shift->addSolid(sums, w, vi, j, kernel.W(rIJ.norm()), rIJ, gradW);
+                    shift->addSolid(shiftSums, w, vi, j, kernel.W(rIJ.norm()), rIJ, gradW);
                 }
-                (*shift->sums)[i] = sums;
+                (*shift->sums)[i] = shiftSums;
             }
             if (list.finish(i, nf, ns)) overflow = true;
         }
@@ -625,8 +616,10 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             Real a0 = 0, a1 = 0, a2 = 0;
 #pragma omp simd simdlen(16) reduction(+ : a0, a1, a2, de)
             for (std::size_t k = 0; k < n16; ++k) pair(k, a0, a1, a2, de);
+            if (nf > n16) {  // (a loop of known length eight, as in PaddedRow.hpp)
 #pragma omp simd simdlen(8) reduction(+ : a0, a1, a2, de)
-            for (std::size_t k = n16; k < nf; ++k) pair(k, a0, a1, a2, de);
+                for (std::size_t l = 0; l < 8; ++l) pair(n16 + l, a0, a1, a2, de);
+            }
             a[0] += a0;
             if constexpr (D > 1) a[1] += a1;
             if constexpr (D > 2) a[2] += a2;

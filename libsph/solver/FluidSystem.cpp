@@ -139,7 +139,8 @@ void FluidSystem<D>::buildCells(Real support) {
                                : D == 2 ? M_PI * support * support
                                         : 4.0 / 3.0 * M_PI * support * support * support;
     const Real compression = std::min<Real>(control_.densityRatio, 1.2);
-    neighbours_.capacity = static_cast<std::size_t>(std::ceil(compression * supportVolume / std::pow(dx_, D))) + 8;
+    neighbours_.capacity = NeighbourList<D>::wholeVectors(
+        static_cast<std::size_t>(std::ceil(compression * supportVolume / std::pow(dx_, D))) + 8);
     {  // refuse a run the machine cannot hold, before the neighbour lists are allocated
         const ParticleSet& fluid = sets_[fluid_];
         std::size_t stateBytes = 0;

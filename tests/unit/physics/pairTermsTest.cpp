@@ -319,6 +319,7 @@ TEST(neighbourList, anOverflowIsFlaggedAndTheGrownListGivesTheSameRates) {
     list.resize(in.fluid.n, 12);
     computeDensityRate<2, WendlandC2, DensityDiffusionType::none>(in, {}, grown.data(), list);
     EXPECT_TRUE(list.overflow);  // (20 neighbours a particle inside the lattice)
+    EXPECT_EQ(list.capacity % NeighbourList<2>::lanes, 0u);  // (rounded up to whole vectors: 16)
     while (list.overflow) {
         list.resize(in.fluid.n, list.capacity * 3 / 2 + 1);
         computeDensityRate<2, WendlandC2, DensityDiffusionType::none>(in, {}, grown.data(), list);
