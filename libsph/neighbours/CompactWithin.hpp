@@ -6,7 +6,9 @@
 //     surrounding cells lies within the support is close to a coin toss (half of them do),
 //     and a mispredicted branch cost more than the test. On a CPU with AVX-512 (a build with
 //     SPH_NATIVE) eight candidates at a time, their distances in one vector and the ones
-//     inside stored by a compress; elsewhere one at a time. Both give the same row.
+//     inside stored by a compress; elsewhere one at a time. Both give the same row. The
+//     fluid's own candidates are tested on a single-precision copy of the positions, sixteen
+//     at a time (compactWithinSingle).
 
 #include "neighbours/CellList.hpp"
 
@@ -111,6 +113,63 @@ template <int D, bool Periodic>
                 r2 += r * r;
             }
             row[std::min(count, last)] = static_cast<std::int32_t>(j) * scale + code;
+            count += static_cast<std::size_t>((r2 < support2) & (j != self));
+        }
+#endif
+    return count;
+}
+
+//- The same test for the fluid's own candidates (not periodic) on positions in single
+//  precision, one array per axis (xs[d][j]): sixteen candidates a vector where the double
+//  positions fill eight, and contiguous loads instead of a split of interleaved ones. The
+//  test needs no more precision: a pair within 1e-7 of the support, where the two may
+//  disagree, has a kernel gradient of zero (the kernels vanish there with two derivatives).
+//  The candidates as j into row from place `from`, as compactWithin.
+template <int D>
+[[gnu::always_inline]] inline std::size_t compactWithinSingle(const NeighbourRanges& ranges, const float* xi,
+                                                              const float* const* xs, float support2, Label self,
+                                                              std::int32_t* row, std::size_t from,
+                                                              std::size_t capacity) {
+    std::size_t count = from;
+    const std::size_t last = capacity - 1;
+#ifdef SPH_COMPACT_AVX512
+    const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    const __m512 limit = _mm512_set1_ps(support2);
+    const __m512i selfIndex = _mm512_set1_epi32(static_cast<int>(self));
+    __m512 centre[D];
+    for (int d = 0; d < D; ++d) centre[d] = _mm512_set1_ps(xi[d]);
+    for (int k = 0; k < ranges.count; ++k)
+        for (Label j0 = ranges.begin(k); j0 < ranges.end(k); j0 += 16) {
+            const unsigned n = static_cast<unsigned>(std::min<Label>(16, ranges.end(k) - j0));
+            const __mmask16 valid = static_cast<__mmask16>((1u << n) - 1);
+            const __m512i j = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(j0)), lanes);
+            __m512 r2 = _mm512_setzero_ps();
+            for (int d = 0; d < D; ++d) {
+                const __m512 r = _mm512_sub_ps(centre[d], _mm512_maskz_loadu_ps(valid, xs[d] + j0));
+                r2 = _mm512_fmadd_ps(r, r, r2);
+            }
+            const __mmask16 inside =
+                _mm512_mask_cmp_ps_mask(valid, r2, limit, _CMP_LT_OQ) & _mm512_cmpneq_epi32_mask(j, selfIndex);
+            const __m512i packed = _mm512_maskz_compress_epi32(inside, j);
+            const std::size_t found = static_cast<std::size_t>(__builtin_popcount(inside));
+            if (count + 16 <= capacity) {  // room for all sixteen lanes: one store
+                _mm512_storeu_si512(row + count, packed);
+            } else {
+                alignas(64) std::int32_t lane[16];
+                _mm512_store_si512(lane, packed);
+                for (std::size_t t = 0; t < found; ++t) row[std::min(count + t, last)] = lane[t];
+            }
+            count += found;
+        }
+#else
+    for (int k = 0; k < ranges.count; ++k)
+        for (Label j = ranges.begin(k); j < ranges.end(k); ++j) {
+            float r2 = 0;
+            for (int d = 0; d < D; ++d) {
+                const float r = xi[d] - xs[d][j];
+                r2 += r * r;
+            }
+            row[std::min(count, last)] = static_cast<std::int32_t>(j);
             count += static_cast<std::size_t>((r2 < support2) & (j != self));
         }
 #endif

@@ -99,6 +99,9 @@ struct NeighbourList {
     //  cache line) and 1/rho (acceleration and energy passes, which take the list as it
     //  stands: scratch, hence mutable)
     std::vector<Real> densityVolume;
+    //- The fluid positions in single precision, one array of n per axis (density pass
+    //  scratch: the neighbour search's test, compactWithinSingle)
+    std::vector<float> singlePositions;
     mutable std::vector<Real> inverseDensity;
     //- p, 1/rho, rho and m of each fluid particle side by side (acceleration pass scratch): a
     //  neighbour's four values from one cache line
@@ -245,6 +248,12 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
     if (shift) shift->sums->resize(f.n);
     list.densityVolume.resize(2 * f.n);
     Real* rhoV = list.densityVolume.data();  // rho, m/rho
+    float* xs[D] = {};  // (periodic: the test on the double positions, which it takes to the nearest image)
+    if constexpr (!Periodic) {
+        list.singlePositions.resize(D * f.n);
+        for (int d = 0; d < D; ++d) xs[d] = list.singlePositions.data() + d * f.n;
+    }
+    const float support2Single = static_cast<float>(kernel.support2);
     const Real *x = f.x, *v = f.v, *rho = f.rho;
     const ArtificialViscosity artificial = in.artificial;  // (locals: the loop keeps them in registers)
     const ParticleShifting shifting = shift ? *shift->shifting : ParticleShifting();
@@ -254,7 +263,11 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
 #pragma omp parallel
     {
 #pragma omp for schedule(static)
-        for (std::size_t i = 0; i < f.n; ++i) rhoV[2 * i] = f.rho[i], rhoV[2 * i + 1] = f.m[i] / f.rho[i];
+        for (std::size_t i = 0; i < f.n; ++i) {
+            rhoV[2 * i] = f.rho[i], rhoV[2 * i + 1] = f.m[i] / f.rho[i];
+            if constexpr (!Periodic)
+                for (int d = 0; d < D; ++d) xs[d][i] = static_cast<float>(x[i * D + d]);
+        }
         // the cell ranges of the fluid and of each solid set, kept in 3D while the particles (in
         // cell order) share a cell (25 rows a set; in 2D, 5 rows, keeping them did not pay:
         // etc/doc/performance.md)
@@ -275,8 +288,16 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
                 rangesCell = cell;
             }
             std::int32_t* fluidRow = list.fluidIndex.data() + i * C;
-            const std::size_t nf = compactWithin<D, Periodic>(grid, ranges, xi, x, kernel.support2,
-                                                              static_cast<Label>(i), 1, 0, fluidRow, 0, C);
+            std::size_t nf;
+            if constexpr (Periodic) {
+                nf = compactWithin<D, true>(grid, ranges, xi, x, kernel.support2, static_cast<Label>(i), 1, 0, fluidRow,
+                                            0, C);
+            } else {
+                float xiSingle[D];
+                for (int d = 0; d < D; ++d) xiSingle[d] = xs[d][i];
+                nf =
+                    compactWithinSingle<D>(ranges, xiSingle, xs, support2Single, static_cast<Label>(i), fluidRow, 0, C);
+            }
             const std::size_t nfKept = std::min(nf, C), nfPadded = list.padded(nfKept);
             list.pad(i, nfKept);
             typename NeighbourList<D>::Stored* fluidGradW = list.fluidGradW.data() + i * C * D;

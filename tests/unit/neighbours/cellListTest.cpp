@@ -1,6 +1,7 @@
 // The linked-cell search finds exactly the pairs within the support that a brute-force
 // search finds, for random particles, in 2D and 3D; so does its filter (compactWithin),
-// which keeps them in the cells' order and writes nothing past its row when it overflows.
+// which keeps them in the cells' order and writes nothing past its row when it overflows;
+// so does its single-precision filter.
 
 #include "core/Error.hpp"
 #include "neighbours/CellList.hpp"
@@ -122,7 +123,53 @@ void compactMatchesPlainFilter() {
     EXPECT_GT(total, 2 * n);  // (enough pairs to mean something)
 }
 
+// compactWithinSingle on single-precision positions, one array per axis, against a plain
+// filter of the same positions
+template <int D>
+void compactSingleMatchesPlainFilter() {
+    const std::size_t n = 500;
+    const Real radius = 0.12;
+    RandomParticles<D> p(n, 11, radius / 2, 2, false);
+    std::vector<float> single(D * n);
+    const float* axes[D];
+    for (int d = 0; d < D; ++d) {
+        for (std::size_t j = 0; j < n; ++j) single[d * n + j] = static_cast<float>(p.sorted[j * D + d]);
+        axes[d] = single.data() + d * n;
+    }
+    const float radius2 = static_cast<float>(radius * radius);
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        NeighbourRanges ranges;
+        gatherNeighbourRanges<D>(p.grid, p.cells.start(), p.cells.cellOfParticle()[i], ranges);
+        float xi[D];
+        for (int d = 0; d < D; ++d) xi[d] = axes[d][i];
+        std::vector<std::int32_t> expected;
+        for (int k = 0; k < ranges.count; ++k)
+            for (Label j = ranges.begin(k); j < ranges.end(k); ++j) {
+                float r2 = 0;
+                for (int d = 0; d < D; ++d) r2 += (xi[d] - axes[d][j]) * (xi[d] - axes[d][j]);
+                if (r2 < radius2 && j != static_cast<Label>(i)) expected.push_back(static_cast<std::int32_t>(j));
+            }
+        std::vector<std::int32_t> row(200 + 16, -7);
+        const std::size_t count =
+            compactWithinSingle<D>(ranges, xi, axes, radius2, static_cast<Label>(i), row.data(), 2, 200);
+        ASSERT_EQ(count, 2 + expected.size()) << "particle " << i;
+        EXPECT_EQ(std::vector<std::int32_t>(row.begin() + 2, row.begin() + 2 + expected.size()), expected);
+        std::vector<std::int32_t> small(3 + 16, -7);
+        EXPECT_EQ(compactWithinSingle<D>(ranges, xi, axes, radius2, static_cast<Label>(i), small.data(), 0, 3),
+                  expected.size());
+        for (std::size_t t = 3; t < small.size(); ++t) ASSERT_EQ(small[t], -7) << "written past the row";
+        total += expected.size();
+    }
+    EXPECT_GT(total, 2 * n);
+}
+
 }  // namespace
+
+TEST(cellList, compactWithinSingleKeepsTheCandidatesInsideInOrder) {
+    compactSingleMatchesPlainFilter<2>();
+    compactSingleMatchesPlainFilter<3>();
+}
 
 TEST(cellList, compactWithinKeepsTheCandidatesInsideInOrder) {
     compactMatchesPlainFilter<2, false>();
