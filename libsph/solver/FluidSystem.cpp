@@ -134,13 +134,14 @@ void FluidSystem<D>::buildCells(Real support) {
     }
     if (solids_.size() > 8) fail(startPath_ + ": more than 8 wall and body sets");
     // room for the neighbours of a particle compressed by 20% (or to densityRatio, if less),
-    // with a margin; a particle with more makes the density pass grow the lists and run again
+    // with a margin of 1 to 8 to a whole number of vectors (NeighbourList::lanes); a particle
+    // with more makes the density pass grow the lists and run again
     const Real supportVolume = D == 1   ? 2 * support
                                : D == 2 ? M_PI * support * support
                                         : 4.0 / 3.0 * M_PI * support * support * support;
     const Real compression = std::min<Real>(control_.densityRatio, 1.2);
-    neighbours_.capacity = NeighbourList<D>::wholeVectors(
-        static_cast<std::size_t>(std::ceil(compression * supportVolume / std::pow(dx_, D))) + 8);
+    const auto room = static_cast<std::size_t>(std::ceil(compression * supportVolume / std::pow(dx_, D)));
+    neighbours_.capacity = (room + NeighbourList<D>::lanes) / NeighbourList<D>::lanes * NeighbourList<D>::lanes;
     {  // refuse a run the machine cannot hold, before the neighbour lists are allocated
         const ParticleSet& fluid = sets_[fluid_];
         std::size_t stateBytes = 0;
