@@ -141,7 +141,7 @@ void FluidSystem<D>::buildCells(Real support) {
                                         : 4.0 / 3.0 * M_PI * support * support * support;
     const Real compression = std::min<Real>(control_.densityRatio, 1.2);
     const auto room = static_cast<std::size_t>(std::ceil(compression * supportVolume / std::pow(dx_, D)));
-    neighbours_.capacity = (room + NeighbourList<D>::lanes) / NeighbourList<D>::lanes * NeighbourList<D>::lanes;
+    neighbours_.capacity = NeighbourList<D>::wholeVectors(room + 1);
     {  // refuse a run the machine cannot hold, before the neighbour lists are allocated
         const ParticleSet& fluid = sets_[fluid_];
         std::size_t stateBytes = 0;
