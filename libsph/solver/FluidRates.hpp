@@ -268,9 +268,9 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
             if constexpr (!Periodic)
                 for (int d = 0; d < D; ++d) xs[d][i] = static_cast<float>(x[i * D + d]);
         }
-        // the cell ranges of the fluid and of each solid set, kept in 3D while the particles (in
-        // cell order) share a cell (25 rows a set; in 2D, 5 rows, keeping them did not pay:
-        // etc/doc/performance.md)
+        // the cell ranges of the fluid and of each solid set, kept while the particles (in cell
+        // order) share a cell (25 rows a set in 3D, 5 in 2D: the wedge's five sets made their
+        // look-ups a seventh of its density pass)
         NeighbourRanges ranges;
         std::vector<NeighbourRanges> solidRanges(in.solids.size());
         long rangesCell = -1;
@@ -281,7 +281,7 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
             const Real rhoI = rho[i];
             const auto hydrostatic = diffusion.local(rhoI);
             const long cell = (*in.fluidCells)[i];
-            if (D < 3 || cell != rangesCell) {
+            if (cell != rangesCell) {
                 gatherNeighbourRanges<D>(grid, *in.fluidStart, cell, ranges);
                 for (std::size_t s = 0; s < in.solids.size(); ++s)
                     gatherNeighbourRanges<D>(grid, *in.solids[s].start, cell, solidRanges[s]);
