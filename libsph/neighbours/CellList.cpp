@@ -62,15 +62,19 @@ long CellList<D>::build(const CellGrid<D>& grid, const Real* x, std::size_t n) {
         }
     }
     if (outside >= 0) return outside;
+    // counts per cell, their running sum (start_[c]: the end of cell c), then the particles
+    // placed from the last, each at its cell's end moved down one: the order is stable and
+    // start_[c] is left at the cell's start, with no cursor array of its own
     const long cells = grid.count();
     start_.assign(static_cast<std::size_t>(cells) + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) ++start_[cell_[i] + 1];
-    for (long c = 0; c < cells; ++c) start_[c + 1] += start_[c];
-    next_.assign(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) ++start_[cell_[i]];
+    Label sum = 0;  // (in a register: the running sum through memory waited on each store)
+    for (long c = 0; c < cells; ++c) sum += start_[c], start_[c] = sum;
+    start_[cells] = static_cast<Label>(n);
     order_.resize(n);
     sortedCell_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const Label k = next_[cell_[i]]++;
+    for (std::size_t i = n; i-- > 0;) {
+        const Label k = --start_[cell_[i]];
         order_[k] = static_cast<Label>(i);
         sortedCell_[k] = cell_[i];
     }

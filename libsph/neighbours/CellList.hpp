@@ -85,7 +85,7 @@ public:
 
 private:
     std::vector<long> cell_, sortedCell_;
-    std::vector<Label> order_, start_, next_;  // next_: the scatter's cursor per cell, kept for its capacity
+    std::vector<Label> order_, start_;
 };
 
 //- Call f(begin, end) for the contiguous index ranges of the (2 reach + 1)^D cells around cell;
