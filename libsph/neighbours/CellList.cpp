@@ -3,7 +3,9 @@
 #include "core/Error.hpp"
 #include "core/FormatPoint.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sph {
 
@@ -52,25 +54,36 @@ CellGrid<D> CellGrid<D>::cover(const BoundBox<D>& domain, Real cellSize, long re
 template <int D>
 long CellList<D>::build(const CellGrid<D>& grid, const Real* x, std::size_t n) {
     cell_.resize(n);
-    long outside = -1;
-#pragma omp parallel for schedule(static)
+    long outside = -1, lo = std::numeric_limits<long>::max(), hi = -1;  // the occupied cells' range
+#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi)
     for (std::size_t i = 0; i < n; ++i) {
-        cell_[i] = grid.cellOf(x + i * D);
-        if (cell_[i] < 0) {
+        const long c = grid.cellOf(x + i * D);
+        cell_[i] = c;
+        if (c < 0) {
 #pragma omp critical
             outside = static_cast<long>(i);
         }
+        lo = std::min(lo, c), hi = std::max(hi, c);
     }
     if (outside >= 0) return outside;
     // counts per cell, their running sum (start_[c]: the end of cell c), then the particles
     // placed from the last, each at its cell's end moved down one: the order is stable and
-    // start_[c] is left at the cell's start, with no cursor array of its own
+    // start_[c] is left at the cell's start, with no cursor array of its own. Only the cells
+    // [from, to) that this build or the last one occupies are rewritten: below both ranges
+    // start_ is 0, above them the particle count, as the last build left it (a grid may have
+    // more cells than particles: the dam break's 47,000 half-support cells for 20,000)
     const long cells = grid.count();
-    start_.assign(static_cast<std::size_t>(cells) + 1, 0);
+    long from = 0, to = cells;
+    if (start_.size() == static_cast<std::size_t>(cells) + 1 && n == builtCount_ && lo_ <= hi_ && lo <= hi) {
+        from = std::min(lo, lo_), to = std::max(hi, hi_) + 1;
+    } else {
+        start_.resize(static_cast<std::size_t>(cells) + 1);
+        std::fill(start_.begin(), start_.end(), static_cast<Label>(n));  // (above to: the count)
+    }
+    std::fill(start_.begin() + from, start_.begin() + to, Label(0));
     for (std::size_t i = 0; i < n; ++i) ++start_[cell_[i]];
     Label sum = 0;  // (in a register: the running sum through memory waited on each store)
-    for (long c = 0; c < cells; ++c) sum += start_[c], start_[c] = sum;
-    start_[cells] = static_cast<Label>(n);
+    for (long c = from; c < to; ++c) sum += start_[c], start_[c] = sum;
     order_.resize(n);
     sortedCell_.resize(n);
     for (std::size_t i = n; i-- > 0;) {
@@ -78,6 +91,7 @@ long CellList<D>::build(const CellGrid<D>& grid, const Real* x, std::size_t n) {
         order_[k] = static_cast<Label>(i);
         sortedCell_[k] = cell_[i];
     }
+    lo_ = lo, hi_ = hi, builtCount_ = n;
     return -1;
 }
 

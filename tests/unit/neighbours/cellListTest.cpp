@@ -1,7 +1,7 @@
 // The linked-cell search finds exactly the pairs within the support that a brute-force
 // search finds, for random particles, in 2D and 3D; so does its filter (compactWithin),
 // which keeps them in the cells' order and writes nothing past its row when it overflows;
-// so does its single-precision filter.
+// so does its single-precision filter; a list built again matches one built afresh.
 
 #include "core/Error.hpp"
 #include "neighbours/CellList.hpp"
@@ -176,6 +176,35 @@ TEST(cellList, compactWithinKeepsTheCandidatesInsideInOrder) {
     compactMatchesPlainFilter<3, false>();
     compactMatchesPlainFilter<2, true>();
     compactMatchesPlainFilter<3, true>();
+}
+
+TEST(cellList, aListBuiltAgainMatchesAFreshOne) {
+    // a build rewrites only the cells it or the last build occupies: particles gathered in a
+    // corner, then spread out, moved to the far corner, fewer, and back, each time against a
+    // list built from nothing (and a cell's start is where its first particle went)
+    const auto grid = CellGrid<2>::cover({Vec<2>::Zero(), Vec<2>::Ones()}, 0.05);
+    std::mt19937 random(3);
+    std::uniform_real_distribution<Real> uniform(0, 1);
+    CellList<2> kept;
+    const std::vector<std::pair<Real, Real>> boxes{{0, 0.2}, {0, 1}, {0.7, 1}, {0.7, 1}, {0.1, 0.5}, {0, 0.2}};
+    const std::vector<std::size_t> counts{300, 300, 300, 120, 120, 300};
+    for (std::size_t s = 0; s < boxes.size(); ++s) {
+        std::vector<Real> x(2 * counts[s]);
+        for (Real& xi : x) xi = boxes[s].first + (boxes[s].second - boxes[s].first) * uniform(random);
+        CellList<2> fresh;
+        ASSERT_EQ(kept.build(grid, x.data(), counts[s]), -1);
+        ASSERT_EQ(fresh.build(grid, x.data(), counts[s]), -1);
+        EXPECT_EQ(kept.start(), fresh.start()) << "build " << s;
+        EXPECT_EQ(kept.order(), fresh.order()) << "build " << s;
+        EXPECT_EQ(kept.cellOfParticle(), fresh.cellOfParticle()) << "build " << s;
+        ASSERT_EQ(kept.start().back(), static_cast<Label>(counts[s]));
+        for (std::size_t k = 0; k < counts[s]; ++k) {
+            const long c = kept.cellOfParticle()[k];
+            EXPECT_EQ(grid.cellOf(x.data() + 2 * kept.order()[k]), c);
+            EXPECT_LE(kept.start()[c], static_cast<Label>(k));
+            EXPECT_GT(kept.start()[c + 1], static_cast<Label>(k));
+        }
+    }
 }
 
 TEST(cellList, reportsAParticleOutsideTheGrid) {
