@@ -71,7 +71,7 @@ long CellList<D>::build(const CellGrid<D>& grid, const Real* x, std::size_t n) {
     // start_[c] is left at the cell's start, with no cursor array of its own. Only the cells
     // [from, to) that this build or the last one occupies are rewritten: below both ranges
     // start_ is 0, above them the particle count, as the last build left it (a grid may have
-    // more cells than particles: the dam break's 47,000 half-support cells for 20,000)
+    // more cells than particles: the dam break's tank, mostly empty, has several per particle)
     const long cells = grid.count();
     long from = 0, to = cells;
     if (start_.size() == static_cast<std::size_t>(cells) + 1 && n == builtCount_ && lo_ <= hi_ && lo <= hi) {
