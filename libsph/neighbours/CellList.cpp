@@ -74,7 +74,8 @@ long CellList<D>::build(const CellGrid<D>& grid, const Real* x, std::size_t n) {
     // more cells than particles: the dam break's tank, mostly empty, has several per particle)
     const long cells = grid.count();
     long from = 0, to = cells;
-    if (start_.size() == static_cast<std::size_t>(cells) + 1 && n == builtCount_ && lo_ <= hi_ && lo <= hi) {
+    // (the last build's count is start_'s last entry; a build of no particles occupies no range)
+    if (start_.size() == static_cast<std::size_t>(cells) + 1 && n > 0 && start_.back() == static_cast<Label>(n)) {
         from = std::min(lo, lo_), to = std::max(hi, hi_) + 1;
     } else {
         start_.resize(static_cast<std::size_t>(cells) + 1);
@@ -91,7 +92,7 @@ long CellList<D>::build(const CellGrid<D>& grid, const Real* x, std::size_t n) {
         order_[k] = static_cast<Label>(i);
         sortedCell_[k] = cell_[i];
     }
-    lo_ = lo, hi_ = hi, builtCount_ = n;
+    lo_ = lo, hi_ = hi;
     return -1;
 }
 

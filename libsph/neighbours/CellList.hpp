@@ -86,8 +86,7 @@ public:
 private:
     std::vector<long> cell_, sortedCell_;
     std::vector<Label> order_, start_;
-    long lo_ = 0, hi_ = -1;  // the cells the last build occupied (none: lo_ > hi_)
-    std::size_t builtCount_ = 0;  // and its particle count
+    long lo_ = 0, hi_ = -1;  // the cells the last build occupied
 };
 
 //- Call f(begin, end) for the contiguous index ranges of the (2 reach + 1)^D cells around cell;
