@@ -34,6 +34,8 @@ void extrapolateWallPressureOf(const CellGrid<D>& grid, const std::vector<Label>
                                const Vec<D>& gravity, Real h, const EquationOfState& eos,
                                const FluidNeighbours<D>* image) {
     const KernelAt<Kernel, D> kernel(h);
+    ThreadSplit equal;  // (where the run keeps no split of the set: equal counts)
+    ThreadSplit& split = wall.split ? *wall.split : equal;
 #pragma omp parallel
     {
         // the fluid's and the image's cell ranges, kept while the wall particles (in cell
@@ -41,8 +43,8 @@ void extrapolateWallPressureOf(const CellGrid<D>& grid, const std::vector<Label>
         NeighbourRanges fluidRanges, imageRanges;
         long rangesCell = -1;
         std::vector<std::int32_t> row;  // the fluid within the support of a wall particle (grown, never shrunk)
-#pragma omp for schedule(static)
-        for (std::size_t w = 0; w < wall.n; ++w) {
+        // (the wall particles far from the fluid cost little: the split by last time's cost)
+        split.forEach(wall.n, [&](std::size_t w) {
             const Real* xw = wall.x + w * D;
             const Vec<D> g = gravity - (wall.particleAcceleration
                                             ? Vec<D>(Eigen::Map<const Vec<D>>(wall.particleAcceleration + w * D))
@@ -97,7 +99,7 @@ void extrapolateWallPressureOf(const CellGrid<D>& grid, const std::vector<Label>
                 wall.rho[w] = eos.rho0;
                 viscous = vw;
             }
-        }
+        });
     }
 }
 

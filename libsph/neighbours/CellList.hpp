@@ -52,16 +52,18 @@ struct CellGrid {
         for (int d = 0; d < D; ++d) c *= n[d];
         return c;
     }
-    //- Cell index of p, or -1 outside the grid
+    //- Cell index of p, or -1 outside the grid (without a branch: CellList::build's loop
+    //  vectorises)
     long cellOf(const Real* p) const {
         long index = 0, stride = 1;
+        bool inside = true;
         for (int d = 0; d < D; ++d) {
             const long k = static_cast<long>(std::floor((p[d] - origin[d]) / size[d]));
-            if (k < 0 || k >= n[d]) return -1;
+            inside &= k >= 0 && k < n[d];
             index += k * stride;
             stride *= n[d];
         }
-        return index;
+        return inside ? index : -1;
     }
     std::array<long, D> coordinates(long cell) const {
         std::array<long, D> k;
@@ -84,9 +86,17 @@ public:
     const std::vector<long>& cellOfParticle() const { return sortedCell_; }
 
 private:
+    //- The counting sort by one thread, rewriting cells [from, to)
+    void sortSerial(long from, long to, std::size_t n);
+
     std::vector<long> cell_, sortedCell_;
     std::vector<Label> order_, start_;
     long lo_ = 0, hi_ = -1;  // the cells the last build occupied
+    //- Per thread of the sort: the span of cells its particles occupy, its counts over it (then
+    //  its cursors), its cells' sum
+    std::vector<long> threadLo_, threadHi_;
+    std::vector<Label> threadSum_;
+    std::vector<std::vector<Label>> threadCount_;
 };
 
 //- Call f(begin, end) for the contiguous index ranges of the (2 reach + 1)^D cells around cell;

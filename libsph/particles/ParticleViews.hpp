@@ -4,6 +4,7 @@
 //     (in cell order), the fluid with the cell index that finds it, a wall or body set with
 //     its extrapolated pressure and the velocity its viscous terms see.
 
+#include "core/ThreadSplit.hpp"
 #include "core/Types.hpp"
 
 #include <vector>
@@ -33,6 +34,7 @@ struct SolidArrays {
     Vec<D> acceleration = Vec<D>::Zero();  // of the solid (moving bodies)
     const Real* particleAcceleration = nullptr;  // per particle (a turning body), else the above
     const Real* normal = nullptr;  // into the fluid (D per particle)
+    ThreadSplit* split = nullptr;  // how a pass over the set deals its particles to the threads (kept by the run)
 };
 
 }  // namespace sph

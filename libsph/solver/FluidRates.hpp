@@ -12,6 +12,7 @@
 
 #include "boundaries/AdamiWall.hpp"
 #include "boundaries/WallImpact.hpp"
+#include "core/ThreadSplit.hpp"
 #include "kernels/Kernels.hpp"
 #include "neighbours/CompactWithin.hpp"
 #include "neighbours/PaddedRow.hpp"
@@ -106,6 +107,10 @@ struct NeighbourList {
     //- p, 1/rho, rho and m of each fluid particle side by side (acceleration pass scratch): a
     //  neighbour's four values from one cache line
     mutable std::vector<Real> pairData;
+    //- The density and acceleration passes' particles dealt to the threads by what they took
+    //  the last step (core/ThreadSplit.hpp)
+    ThreadSplit densitySplit;
+    mutable ThreadSplit accelerationSplit;
 
     //- Room for perParticle neighbours, rounded up to whole vectors of eight (below)
     void resize(std::size_t n, std::size_t perParticle) {
@@ -274,8 +279,8 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
         NeighbourRanges ranges;
         std::vector<NeighbourRanges> solidRanges(in.solids.size());
         long rangesCell = -1;
-#pragma omp for schedule(static) reduction(|| : overflow)
-        for (std::size_t i = 0; i < f.n; ++i) {
+        bool threadOverflow = false;
+        list.densitySplit.forEach(f.n, [&](std::size_t i) {
             const Real* xi = x + i * D;
             const Real* vi = v + i * D;
             const Real rhoI = rho[i];
@@ -398,7 +403,11 @@ void computeDensityRateOf(const RatesInput<D>& in, const DensityDiffusion<DT>& d
                 }
                 (*shift->sums)[i] = shiftSums;
             }
-            if (list.finish(i, nf, ns)) overflow = true;
+            if (list.finish(i, nf, ns)) threadOverflow = true;
+        });
+        if (threadOverflow) {
+#pragma omp atomic write
+            overflow = true;
         }
     }
     list.overflow = overflow;
@@ -562,8 +571,8 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
             pairData[4 * i + 2] = f.rho[i], pairData[4 * i + 3] = f.m[i];
         }
     }
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < f.n; ++i) {
+#pragma omp parallel
+    list.accelerationSplit.forEach(f.n, [&](std::size_t i) {
         const Eigen::Map<const Vec<D>> xi(f.x + i * D), vi(f.v + i * D);
         const Real rhoI = f.rho[i], pI = f.p[i];
         Mat<D> epsOverRhoI = Mat<D>::Zero();  // this particle's shear rate over its density (stress)
@@ -693,7 +702,7 @@ void computeAcceleration(const RatesInput<D>& in, const NeighbourList<D>& list, 
         }
         Eigen::Map<Vec<D>>(acceleration + i * D) = a;
         if constexpr (Energy) energyRate[i] = de;
-    }
+    });
 }
 
 //- The energy equation's pair sum with a vector field w in place of the velocity,

@@ -76,6 +76,7 @@ Simulation<D>::Simulation(const Case& c, bool log) : case_(c) {
     sys_.buildCells(kernelSupport(scheme_.kernel) * sys_.h());
     for (std::size_t k = 0; k < sys_.solidCount(); ++k)
         viscousVelocity_.emplace_back(sys_.solid(k).field(fields::velocity).values);
+    solidSplits_.resize(sys_.solidCount());
     {
         const Dictionary schemes = Dictionary::read(case_.system("sphSchemes"), "sphSchemes");
         const Dictionary entry = schemes.subDict("wallBoundary");

@@ -130,6 +130,7 @@ private:
     Vec<D> gravity_, bodyForce_ = Vec<D>::Zero();
     Real nu_ = 0;
     std::vector<std::vector<Real>> viscousVelocity_;  // per solid set, see AdamiWall.hpp
+    std::vector<ThreadSplit> solidSplits_;  // per solid set: the walls' pressure extrapolation's
     RigidBodies<D> bodies_;  // the solid sets' motions
     std::vector<Real> restingVelocity_;  // zeros: the continuity velocity of a body whose surface only slides
     SymmetryPlaneBoundary<D> symmetry_;  // off where the case has none

@@ -84,9 +84,11 @@ Vec<D> Simulation<D>::displacement(const std::string& set) const {
 template <int D>
 SolidArrays<D> Simulation<D>::solidArrays(std::size_t k) {
     ParticleSet& solid = sys_.solid(k);
-    return SolidArrays<D>{solid.data(fields::position), solid.data(fields::velocity),    solid.data(fields::density),
-                          solid.data(fields::pressure), viscousVelocity_[k].data(),      solid.size(),
-                          bodies_.acceleration(k),      bodies_.particleAcceleration(k), solid.data(fields::normal)};
+    return SolidArrays<D>{solid.data(fields::position), solid.data(fields::velocity),
+                          solid.data(fields::density),  solid.data(fields::pressure),
+                          viscousVelocity_[k].data(),   solid.size(),
+                          bodies_.acceleration(k),      bodies_.particleAcceleration(k),
+                          solid.data(fields::normal),   &solidSplits_[k]};
 }
 
 template <int D>

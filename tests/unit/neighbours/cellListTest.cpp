@@ -1,14 +1,17 @@
 // The linked-cell search finds exactly the pairs within the support that a brute-force
 // search finds, for random particles, in 2D and 3D; so does its filter (compactWithin),
 // which keeps them in the cells' order and writes nothing past its row when it overflows;
-// so does its single-precision filter; a list built again matches one built afresh.
+// so does its single-precision filter; a list built again, by one thread or several,
+// matches one built afresh.
 
 #include "core/Error.hpp"
 #include "neighbours/CellList.hpp"
 #include "neighbours/CompactWithin.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 
@@ -178,33 +181,57 @@ TEST(cellList, compactWithinKeepsTheCandidatesInsideInOrder) {
     compactMatchesPlainFilter<3, true>();
 }
 
-TEST(cellList, aListBuiltAgainMatchesAFreshOne) {
+namespace {
+
+// a list built again (the threads sort it together, each counting its particles over its own
+// span of cells) against one built from nothing (one thread sorts), for a team of `team`
+void builtAgainMatchesFresh(int team) {
     // a build rewrites only the cells it or the last build occupies: particles gathered in a
     // corner, then spread out, moved to the far corner, fewer, and back, each time against a
-    // list built from nothing (and a cell's start is where its first particle went)
+    // list built from nothing (and a cell's start is where its first particle went); then the
+    // solver's case, a set in the last build's order moved a little
     const auto grid = CellGrid<2>::cover({Vec<2>::Zero(), Vec<2>::Ones()}, 0.05);
     std::mt19937 random(3);
     std::uniform_real_distribution<Real> uniform(0, 1);
     CellList<2> kept;
-    const std::vector<std::pair<Real, Real>> boxes{{0, 0.2}, {0, 1}, {0.7, 1}, {0.7, 1}, {0.1, 0.5}, {0, 0.2}};
-    const std::vector<std::size_t> counts{300, 300, 300, 120, 120, 300};
-    for (std::size_t s = 0; s < boxes.size(); ++s) {
-        std::vector<Real> x(2 * counts[s]);
-        for (Real& xi : x) xi = boxes[s].first + (boxes[s].second - boxes[s].first) * uniform(random);
+    const std::vector<std::pair<Real, Real>> boxes{{0, 0.2}, {0, 1}, {0.7, 1}, {0.7, 1}, {0.1, 0.5}, {0, 0.2}, {0, 1}};
+    const std::vector<std::size_t> counts{300, 300, 300, 120, 120, 300, 300};
+    const int teamBefore = omp_get_max_threads();
+    omp_set_num_threads(team);
+    std::vector<Real> last;  // the last set, in cell order
+    for (std::size_t s = 0; s < boxes.size() + 3; ++s) {
+        const bool moved = s >= boxes.size();
+        const std::size_t n = moved ? counts.back() : counts[s];
+        std::vector<Real> x(2 * n);
+        if (moved)
+            for (std::size_t i = 0; i < x.size(); ++i)
+                x[i] = std::clamp(last[i] + 0.02 * (uniform(random) - 0.5), 0.0, 0.999);
+        else
+            for (Real& xi : x) xi = boxes[s].first + (boxes[s].second - boxes[s].first) * uniform(random);
         CellList<2> fresh;
-        ASSERT_EQ(kept.build(grid, x.data(), counts[s]), -1);
-        ASSERT_EQ(fresh.build(grid, x.data(), counts[s]), -1);
-        EXPECT_EQ(kept.start(), fresh.start()) << "build " << s;
-        EXPECT_EQ(kept.order(), fresh.order()) << "build " << s;
-        EXPECT_EQ(kept.cellOfParticle(), fresh.cellOfParticle()) << "build " << s;
-        ASSERT_EQ(kept.start().back(), static_cast<Label>(counts[s]));
-        for (std::size_t k = 0; k < counts[s]; ++k) {
+        ASSERT_EQ(kept.build(grid, x.data(), n), -1);
+        ASSERT_EQ(fresh.build(grid, x.data(), n), -1);
+        EXPECT_EQ(kept.start(), fresh.start()) << "build " << s << ", " << team << " threads";
+        EXPECT_EQ(kept.order(), fresh.order()) << "build " << s << ", " << team << " threads";
+        EXPECT_EQ(kept.cellOfParticle(), fresh.cellOfParticle()) << "build " << s << ", " << team << " threads";
+        ASSERT_EQ(kept.start().back(), static_cast<Label>(n));
+        for (std::size_t k = 0; k < n; ++k) {
             const long c = kept.cellOfParticle()[k];
             EXPECT_EQ(grid.cellOf(x.data() + 2 * kept.order()[k]), c);
             EXPECT_LE(kept.start()[c], static_cast<Label>(k));
             EXPECT_GT(kept.start()[c + 1], static_cast<Label>(k));
         }
+        last.resize(x.size());
+        for (std::size_t k = 0; k < n; ++k)
+            for (int d = 0; d < 2; ++d) last[2 * k + d] = x[2 * kept.order()[k] + d];
     }
+    omp_set_num_threads(teamBefore);
+}
+
+}  // namespace
+
+TEST(cellList, aListBuiltAgainMatchesAFreshOne) {
+    for (int team : {1, 2, 3}) builtAgainMatchesFresh(team);
 }
 
 TEST(cellList, reportsAParticleOutsideTheGrid) {
