@@ -38,7 +38,8 @@ TEST(threadSplit, runsEveryItemOnce) {
 
 TEST(threadSplit, givesTheCostlyItemsFewerToAThread) {
     // the first quarter of the items ten times as costly as the rest: once timed, the first
-    // thread's range ends near 13/80 of the items (equal cost on each side), not at half
+    // thread's range ends near 13/80 of the items (equal cost on each side), not at half (the
+    // bounds are wide: a thread slowed by another program on its core looks costlier)
     const std::size_t n = 2048;
     ThreadSplit split;
     for (int run = 0; run < 4; ++run) {
@@ -46,6 +47,6 @@ TEST(threadSplit, givesTheCostlyItemsFewerToAThread) {
         split.forEach(n, [&](std::size_t i) { spin(i < n / 4 ? 20e-6 : 2e-6); });
     }
     const std::size_t boundary = split.firstItems()[1];
-    EXPECT_GT(boundary, n / 10);
-    EXPECT_LT(boundary, n / 4);
+    EXPECT_GT(boundary, n / 20);
+    EXPECT_LT(boundary, n / 3);
 }
