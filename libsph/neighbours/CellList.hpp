@@ -91,7 +91,7 @@ private:
 
     std::vector<long> cell_, sortedCell_;
     std::vector<Label> order_, start_;
-    long lo_ = 0, hi_ = -1;  // the cells the last build occupied
+    long lo_ = 0, hi_ = -1;  // the cells the last build occupied (none: lo_ > hi_)
     //- Per thread of the sort: the span of cells its particles occupy, its counts over it (then
     //  its cursors), its cells' sum
     std::vector<long> threadLo_, threadHi_;
